@@ -16,6 +16,12 @@ set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 option(LWR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LWR_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by ctest)" ON)
+option(LWR_BUILD_MASTER "Build the co-simulation master" ON)
+# Parts of fmu_src/ or tests/ to leave out of this build tree (a ;-list of folder names).
+set(LWR_SKIP_PARTS "" CACHE STRING "fmu_src/tests sub-folders to skip")
+if(NOT LWR_BUILD_MASTER)
+  list(APPEND LWR_SKIP_PARTS master)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
@@ -28,7 +34,7 @@ get_filename_component(LWR_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" AB
 
 # Parts of the project; each one owns its folder and its CMakeLists.txt.
 add_subdirectory(fmu_src)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/master/CMakeLists.txt)
+if(LWR_BUILD_MASTER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/master/CMakeLists.txt)
   add_subdirectory(master)
 endif()
 
