@@ -1,0 +1,123 @@
+// The one-DOF joint component of the serial-link model.
+//
+// In the bond graph a joint is a modulated transformer between the joint port (torque, rate)
+// and the relative twist of the two links it connects, plus the constitutive relations of
+// whatever acts inside the joint (friction, the limit walls). Here:
+//   relative twist   T_rel = S qd           (S the unit motion axis, in the child body frame)
+//   joint torque     tau   = S^T W          (W the wrench transmitted to the child body)
+// so the power tau qd equals W . T_rel exactly.
+//
+// Frames. Each moving body carries a body frame B whose z axis is the joint axis (the URDF
+// link frame L rotated once, at assembly, so that z points along <axis>). Then S is e_z
+// (angular part for revolute, linear part for prismatic) and the joint's motion is Rz(q) or
+// Tz(q): the hot loops need no general axis.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "lwr/physics/screw.hpp"
+
+namespace lwr::physics {
+
+/// Friction inside a joint: viscous damping plus Coulomb friction regularised with tanh, so the
+/// right-hand side of the ODE stays smooth:
+///   tau_friction = -(viscous * qd + coulomb * tanh(qd / velocity_scale)).
+/// Below |qd| = velocity_scale [rad/s] the Coulomb part behaves as a viscous damper of
+/// coulomb / velocity_scale, which is how a "stuck" joint creeps under a load below the
+/// friction level. The default 0.01 rad/s (0.6 deg/s) is below the speeds of interest of the arm
+/// and large enough that the damper it implies (coulomb/0.01) is not stiff for an explicit
+/// integrator at the millisecond scale.
+struct JointFriction {
+  double viscous = 0.0;           ///< [N.m.s/rad] or [N.s/m], >= 0
+  double coulomb = 0.0;           ///< [N.m] or [N], >= 0
+  double velocity_scale = 0.01;   ///< [rad/s] or [m/s], > 0
+
+  /// Friction torque acting on the joint [N.m].
+  double torque(double qd) const {
+    return -(viscous * qd + (coulomb != 0.0 ? coulomb * std::tanh(qd / velocity_scale) : 0.0));
+  }
+};
+
+/// The joint-limit collision block: beyond a limit a spring-damper wall pushes the joint back,
+///   q > upper:  tau = -(stiffness * (q - upper) + damping * max(qd, 0))
+///   q < lower:  tau = +(stiffness * (lower - q) + damping * max(-qd, 0))
+/// The damper acts only while the joint moves into the wall, so the wall never pulls the joint
+/// back towards itself ("glue"), and the torque always points out of the wall.
+struct JointLimitWall {
+  bool enabled = false;
+  double lower = 0.0;        ///< [rad] or [m]
+  double upper = 0.0;
+  double stiffness = 0.0;    ///< [N.m/rad] or [N/m]
+  double damping = 0.0;      ///< [N.m.s/rad] or [N.s/m]
+
+  double torque(double q, double qd) const {
+    if (!enabled) return 0.0;
+    if (q > upper) return -(stiffness * (q - upper) + damping * std::max(qd, 0.0));
+    if (q < lower) return stiffness * (lower - q) + damping * std::max(-qd, 0.0);
+    return 0.0;
+  }
+  /// Energy stored in the wall's spring [J].
+  double energy(double q) const {
+    if (!enabled) return 0.0;
+    const double pen = q > upper ? q - upper : (q < lower ? lower - q : 0.0);
+    return 0.5 * stiffness * pen * pen;
+  }
+  /// Power dissipated by the wall's damper [W], >= 0.
+  double dissipation(double q, double qd) const {
+    if (!enabled) return 0.0;
+    if (q > upper) return damping * std::max(qd, 0.0) * qd;
+    if (q < lower) return damping * std::max(-qd, 0.0) * (-qd);
+    return 0.0;
+  }
+};
+
+class Joint {
+ public:
+  enum class Type { Revolute, Prismatic };
+
+  std::string name;
+  Type type = Type::Revolute;
+  /// H_{B_parent, B_child} at q = 0: where the joint sits on its parent body.
+  Pose placement;
+  JointFriction friction;
+  JointLimitWall limit;
+  double effort_limit = 0.0;     ///< from the URDF, informative [N.m]
+  double velocity_limit = 0.0;   ///< from the URDF, informative [rad/s]
+
+  /// H_{B_parent, B_child}(q) = placement * Rz(q)  (or * Tz(q) for a prismatic joint).
+  LWR_INLINE Pose relative_pose(double q) const {
+    Pose H;
+    if (type == Type::Revolute) {
+      const double c = std::cos(q), s = std::sin(q);
+      // placement.R * Rz(q): only the first two columns change.
+      H.R.col(0) = c * placement.R.col(0) + s * placement.R.col(1);
+      H.R.col(1) = -s * placement.R.col(0) + c * placement.R.col(1);
+      H.R.col(2) = placement.R.col(2);
+      H.p = placement.p;
+    } else {
+      H.R = placement.R;
+      H.p = placement.p + placement.R.col(2) * q;
+    }
+    return H;
+  }
+
+  /// The joint's transformer from rate to twist: T_rel = S qd, in the child body frame.
+  LWR_INLINE Twist relative_twist(double qd) const {
+    Twist T;
+    if (type == Type::Revolute) T.angular.z() = qd;
+    else T.linear.z() = qd;
+    return T;
+  }
+
+  /// The transpose of the same transformer: the joint torque that a wrench W (in the child
+  /// body frame, about its origin) exerts along the joint axis, tau = S^T W.
+  LWR_INLINE double torque(const Wrench& W) const {
+    return type == Type::Revolute ? W.moment.z() : W.force.z();
+  }
+
+  /// Torque of everything inside the joint besides the actuator: friction and limit walls.
+  double passive_torque(double q, double qd) const { return friction.torque(qd) + limit.torque(q, qd); }
+};
+
+}  // namespace lwr::physics

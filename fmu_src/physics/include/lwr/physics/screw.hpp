@@ -1,0 +1,220 @@
+// Screw algebra of the serial-link model: poses (H-matrices), twists, wrenches, their adjoint
+// maps, and rigid-body / articulated inertias.
+//
+// Conventions, used everywhere in lwr::physics:
+// - A pose H_AB = (R_AB, p_AB) is the pose of frame B in frame A: x_A = R_AB x_B + p_AB.
+// - A twist T = (omega, v) is angular first: omega the angular velocity, v the velocity of the
+//   point at the origin of the frame it is expressed in. Units rad/s and m/s.
+// - A wrench W = (tau, F) is moment first: tau the moment about the origin of the frame it is
+//   expressed in, F the force. Units N.m and N. The power of a wrench on a twist, both in the
+//   same frame, is W . T = tau . omega + F . v [W].
+// - Ad_H maps twists from frame B to frame A (T_A = Ad_{H_AB} T_B); its transpose maps wrenches
+//   the other way (W_B = Ad_{H_AB}^T W_A), so power is frame independent. These are the
+//   modulated transformers of the bond-graph model.
+//
+// Everything here is fixed-size and allocation free; the 6x6 operators are kept as 3x3 blocks,
+// which is both clearer and faster than general 6x6 products for these sparse structures.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#if defined(__GNUC__)
+#define LWR_INLINE inline __attribute__((always_inline))
+#else
+#define LWR_INLINE inline
+#endif
+
+namespace lwr::physics {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+/// The skew-symmetric matrix [a]x with [a]x b = a x b.
+LWR_INLINE Mat3 skew(const Vec3& a) {
+  Mat3 m;
+  m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return m;
+}
+
+/// Twist (omega [rad/s], v [m/s]): angular velocity and velocity of the frame's origin point,
+/// both expressed in that frame. Also used for spatial accelerations (rad/s^2, m/s^2).
+struct Twist {
+  Vec3 angular = Vec3::Zero();
+  Vec3 linear = Vec3::Zero();
+
+  static Twist Zero() { return {}; }
+  LWR_INLINE Twist operator+(const Twist& o) const { return {angular + o.angular, linear + o.linear}; }
+  LWR_INLINE Twist operator-(const Twist& o) const { return {angular - o.angular, linear - o.linear}; }
+  LWR_INLINE Twist operator*(double s) const { return {angular * s, linear * s}; }
+  LWR_INLINE Twist& operator+=(const Twist& o) {
+    angular += o.angular;
+    linear += o.linear;
+    return *this;
+  }
+};
+
+/// Wrench (tau [N.m], F [N]): moment about the frame's origin and force, expressed in that frame.
+struct Wrench {
+  Vec3 moment = Vec3::Zero();
+  Vec3 force = Vec3::Zero();
+
+  static Wrench Zero() { return {}; }
+  LWR_INLINE Wrench operator+(const Wrench& o) const { return {moment + o.moment, force + o.force}; }
+  LWR_INLINE Wrench operator-(const Wrench& o) const { return {moment - o.moment, force - o.force}; }
+  LWR_INLINE Wrench operator*(double s) const { return {moment * s, force * s}; }
+  LWR_INLINE Wrench& operator+=(const Wrench& o) {
+    moment += o.moment;
+    force += o.force;
+    return *this;
+  }
+  LWR_INLINE Wrench& operator-=(const Wrench& o) {
+    moment -= o.moment;
+    force -= o.force;
+    return *this;
+  }
+};
+
+/// Power of a wrench acting on a twist, both expressed in the same frame [W].
+LWR_INLINE double power(const Wrench& w, const Twist& t) {
+  return w.moment.dot(t.angular) + w.force.dot(t.linear);
+}
+
+/// Homogeneous transformation H_AB = (R_AB, p_AB): the pose of frame B in frame A.
+struct Pose {
+  Mat3 R = Mat3::Identity();
+  Vec3 p = Vec3::Zero();
+
+  static Pose Identity() { return {}; }
+  /// H_AC = H_AB * H_BC.
+  LWR_INLINE Pose operator*(const Pose& bc) const { return {R * bc.R, R * bc.p + p}; }
+  /// H_BA = H_AB^-1.
+  LWR_INLINE Pose inverse() const { return {R.transpose(), -(R.transpose() * p)}; }
+  /// A point given in B, expressed in A.
+  LWR_INLINE Vec3 transform_point(const Vec3& x_B) const { return R * x_B + p; }
+};
+
+/// Ad_{H_AB} T_B: a twist of frame-B coordinates re-expressed in frame A (same body motion).
+LWR_INLINE Twist adjoint(const Pose& H_AB, const Twist& T_B) {
+  const Vec3 omega = H_AB.R * T_B.angular;
+  return {omega, H_AB.R * T_B.linear + H_AB.p.cross(omega)};
+}
+
+/// Ad_{H_AB}^-1 T_A = Ad_{H_BA} T_A: a twist in A re-expressed in B.
+LWR_INLINE Twist adjoint_inverse(const Pose& H_AB, const Twist& T_A) {
+  return {H_AB.R.transpose() * T_A.angular,
+          H_AB.R.transpose() * (T_A.linear + T_A.angular.cross(H_AB.p))};
+}
+
+/// Ad_{H_AB}^-T W_B: a wrench given in B re-expressed in A (the dual of adjoint()),
+/// i.e. moment taken about A's origin.
+LWR_INLINE Wrench adjoint_dual(const Pose& H_AB, const Wrench& W_B) {
+  const Vec3 force = H_AB.R * W_B.force;
+  return {H_AB.R * W_B.moment + H_AB.p.cross(force), force};
+}
+
+/// Ad_{H_AB}^T W_A: a wrench given in A re-expressed in B (the transpose of adjoint()).
+LWR_INLINE Wrench adjoint_transpose(const Pose& H_AB, const Wrench& W_A) {
+  return {H_AB.R.transpose() * (W_A.moment - H_AB.p.cross(W_A.force)),
+          H_AB.R.transpose() * W_A.force};
+}
+
+/// ad_T S = [T, S], the Lie bracket of twists (velocity-product terms: T x S).
+LWR_INLINE Twist ad(const Twist& T, const Twist& S) {
+  return {T.angular.cross(S.angular), T.angular.cross(S.linear) + T.linear.cross(S.angular)};
+}
+
+/// ad_T^T W, the dual bracket: the rate of change of a momentum wrench W carried by twist T
+/// appears as -ad_T^T W. Written here with the sign of Featherstone's T x* W.
+LWR_INLINE Wrench ad_dual(const Twist& T, const Wrench& W) {
+  return {T.angular.cross(W.moment) + T.linear.cross(W.force), T.angular.cross(W.force)};
+}
+
+/// Rigid-body inertia about the origin of the frame it is expressed in: mass m [kg], first
+/// moment h = m c [kg.m] (c the centre of mass), rotational inertia I_o about the origin
+/// [kg.m^2]. The momentum of a body moving with twist T is M T:
+///   angular momentum about o = I_o omega + h x v,   linear momentum = m v - h x omega.
+struct RigidBodyInertia {
+  double mass = 0.0;
+  Vec3 first_moment = Vec3::Zero();
+  Mat3 rotational = Mat3::Zero();
+
+  /// From mass, centre of mass c and inertia I_c about the centre of mass (same axes).
+  static RigidBodyInertia from_com(double mass, const Vec3& com, const Mat3& inertia_at_com) {
+    const Mat3 cx = skew(com);
+    return {mass, mass * com, inertia_at_com - mass * cx * cx};
+  }
+  Vec3 com() const { return mass > 0.0 ? Vec3(first_moment / mass) : Vec3::Zero(); }
+  Mat3 inertia_at_com() const {
+    const Vec3 c = com();
+    const Mat3 cx = skew(c);
+    return rotational + mass * cx * cx;
+  }
+
+  /// Momentum wrench M T.
+  LWR_INLINE Wrench operator*(const Twist& T) const {
+    return {rotational * T.angular + first_moment.cross(T.linear),
+            mass * T.linear - first_moment.cross(T.angular)};
+  }
+  RigidBodyInertia operator+(const RigidBodyInertia& o) const {
+    return {mass + o.mass, first_moment + o.first_moment, rotational + o.rotational};
+  }
+  /// The same body expressed in frame A, given the inertia in B and H_AB.
+  RigidBodyInertia expressed_in(const Pose& H_AB) const {
+    const Vec3 c_A = H_AB.transform_point(com());
+    const Mat3 Ic_A = H_AB.R * inertia_at_com() * H_AB.R.transpose();
+    return from_com(mass, c_A, Ic_A);
+  }
+};
+
+/// Articulated-body inertia, a symmetric 6x6 operator kept as blocks
+///   [ A   B ]
+///   [ B^T C ]   mapping twists (omega, v) to wrenches (tau, F) about the frame's origin.
+struct ArticulatedInertia {
+  Mat3 A = Mat3::Zero();
+  Mat3 B = Mat3::Zero();
+  Mat3 C = Mat3::Zero();
+
+  LWR_INLINE static ArticulatedInertia from(const RigidBodyInertia& I) {
+    ArticulatedInertia a;
+    a.A = I.rotational;
+    a.B = skew(I.first_moment);
+    a.C = Mat3::Identity() * I.mass;
+    return a;
+  }
+  LWR_INLINE Wrench operator*(const Twist& T) const {
+    return {A * T.angular + B * T.linear, B.transpose() * T.angular + C * T.linear};
+  }
+};
+
+/// Congruence transform of an articulated inertia from child frame B into frame A:
+/// returns Ad_{H_AB}^-T I_B Ad_{H_AB}^-1 (the inertia as seen through the joint's transformer).
+LWR_INLINE ArticulatedInertia transform_to_parent(const Pose& H_AB, const ArticulatedInertia& I_B) {
+  const Mat3& R = H_AB.R;
+  // Rotate the blocks into A's axes, then shift the reference point from B's origin to A's.
+  const Mat3 A = R * I_B.A * R.transpose();
+  const Mat3 B = R * I_B.B * R.transpose();
+  const Mat3 C = R * I_B.C * R.transpose();
+  const Mat3 P = skew(H_AB.p);
+  const Mat3 BP = B * P;
+  const Mat3 CP = C * P;
+  ArticulatedInertia out;
+  out.A = A - BP - BP.transpose() - P * CP;
+  out.B = B + P * C;
+  out.C = C;
+  return out;
+}
+
+/// Rotation about a unit axis by an angle [rad] (Rodrigues).
+inline Mat3 rotation_about(const Vec3& unit_axis, double angle) {
+  return Eigen::AngleAxisd(angle, unit_axis).toRotationMatrix();
+}
+
+/// URDF roll-pitch-yaw [rad]: R = Rz(yaw) Ry(pitch) Rx(roll).
+inline Mat3 rotation_from_rpy(const Vec3& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+      .toRotationMatrix();
+}
+
+}  // namespace lwr::physics
