@@ -1,0 +1,32 @@
+# The co-simulation master: a library of the master's nouns (lwr_master) and the command-line
+# program (lwr-cosim). It knows FMI only, through the project's fmi2.h, and loads any FMI 2.0
+# Co-Simulation FMU, not only the ones built here.
+find_package(libzip REQUIRED)
+
+add_library(lwr_master STATIC
+  src/temporary_directory.cpp
+  src/archive.cpp
+  src/model_description.cpp
+  src/validation.cpp
+  src/log.cpp
+  src/library.cpp
+  src/fmu.cpp
+  src/fmu_slave.cpp
+  src/system_structure.cpp
+  src/system.cpp
+  src/algorithm.cpp
+  src/execution.cpp
+  src/observer.cpp
+  src/input.cpp
+  src/cli.cpp
+)
+target_include_directories(lwr_master PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/fmu_src/fmi2/include)
+target_link_libraries(lwr_master PUBLIC tinyxml2::tinyxml2 libzip::zip ${CMAKE_DL_LIBS})
+target_compile_options(lwr_master PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(lwr_master PRIVATE LWR_COSIM_VERSION="${PROJECT_VERSION}")
+
+add_executable(lwr-cosim src/main.cpp)
+target_link_libraries(lwr-cosim PRIVATE lwr_master)
+target_compile_options(lwr-cosim PRIVATE -Wall -Wextra -Wpedantic)

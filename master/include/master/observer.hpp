@@ -1,0 +1,56 @@
+#pragma once
+// The result file: one CSV row per communication point, `time` first, then one column per
+// observed variable under its quoted name ("instance.variable" in a system), numbers in %.17g
+// so that every double survives the round trip, Booleans as 0 and 1. Each row is flushed as it
+// is written, so a run that fails keeps every row up to the failure.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "master/slave.hpp"
+
+namespace lwr::master {
+
+struct ObservedVariable {
+  Slave* slave = nullptr;
+  ValueType type = ValueType::real;  ///< real, integer or boolean; strings are not recorded
+  fmi2ValueReference reference = 0;
+  std::string column;
+};
+
+/// Writes the CSV text of one value or name; exposed for the tests.
+std::string format_csv_number(double value);
+std::string quote_csv(const std::string& text);
+
+class CsvObserver {
+ public:
+  /// Creates (truncates) `file` and writes the header. Throws Error when it cannot.
+  CsvObserver(const std::filesystem::path& file, std::vector<ObservedVariable> variables);
+  ~CsvObserver();
+  CsvObserver(const CsvObserver&) = delete;
+  CsvObserver& operator=(const CsvObserver&) = delete;
+
+  /// Reads every observed variable and writes the row for `time` [s].
+  void record(double time);
+  std::size_t rows() const { return rows_; }
+
+ private:
+  void write(const std::string& text);
+
+  std::filesystem::path path_;
+  std::FILE* file_ = nullptr;
+  std::vector<ObservedVariable> variables_;
+  std::size_t rows_ = 0;
+  // Variables grouped per slave and type, so that one row costs one call per group.
+  struct Group {
+    Slave* slave;
+    ValueType type;
+    std::vector<fmi2ValueReference> references;
+    std::vector<std::size_t> columns;
+  };
+  std::vector<Group> groups_;
+  std::vector<double> row_;
+};
+
+}  // namespace lwr::master

@@ -1,0 +1,74 @@
+#pragma once
+// A system ready to run: the loaded FMUs, one FmuSlave per component, and the connections
+// between them checked against the model descriptions (an output feeds an input, of the same
+// type and, when both declare one, the same unit). Built from an .ssd, or from one FMU whose
+// only instance is named after its model and whose variables go without a prefix.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "master/algorithm.hpp"
+#include "master/archive.hpp"
+#include "master/fmu_slave.hpp"
+#include "master/observer.hpp"
+#include "master/system_structure.hpp"
+
+namespace lwr::master {
+
+ValueType value_type_of(VariableType type);
+
+class System {
+ public:
+  struct Component {
+    std::string name;
+    std::shared_ptr<const Fmu> fmu;
+    std::unique_ptr<FmuSlave> slave;
+  };
+  struct Variable {
+    std::size_t component;
+    const ScalarVariable* variable;
+  };
+
+  static std::unique_ptr<System> from_structure(const SystemStructure& structure,
+                                                const LogSettings& log,
+                                                const ExtractionLimits& limits = {});
+  static std::unique_ptr<System> from_fmu(const std::filesystem::path& fmu_file,
+                                          const LogSettings& log,
+                                          const ExtractionLimits& limits = {});
+
+  const std::vector<Component>& components() const { return components_; }
+  std::vector<Slave*> slaves() const;
+  const std::vector<Connection>& connections() const { return connections_; }
+  /// Direct input -> output dependencies of every component, from its ModelStructure.
+  std::vector<Feedthrough> feedthroughs() const;
+  /// "instance.variable" in a system, "variable" for a single FMU.
+  std::string name_of(const VariableId& id) const;
+  std::string name_of(const Variable& variable) const;
+  /// The variable that `name` (written as name_of writes it) refers to; throws Error if none.
+  Variable find(const std::string& name) const;
+  VariableId id_of(const Variable& variable) const;
+
+  /// Sets a start value before initialization. Throws Error when the variable cannot take one
+  /// (constant, calculated, independent) or `value` does not parse as its type.
+  void set_start_value(const std::string& name, const std::string& value);
+  /// Every output of every component that a CSV can hold (not Strings), in file order.
+  std::vector<ObservedVariable> observed_outputs() const;
+  /// The experiment of the .ssd, or of the single FMU's model description.
+  const DefaultExperiment& default_experiment() const { return default_experiment_; }
+  const std::optional<std::string>& default_algorithm() const { return default_algorithm_; }
+
+ private:
+  System() = default;
+  void connect(const SsdConnection& connection, const SystemStructure& structure);
+
+  std::vector<Component> components_;
+  std::vector<Connection> connections_;
+  bool qualified_names_ = true;
+  DefaultExperiment default_experiment_;
+  std::optional<std::string> default_algorithm_;
+};
+
+}  // namespace lwr::master

@@ -1,0 +1,74 @@
+#pragma once
+// The part of SSP 1.0 System Structure Description (.ssd) that people write by hand, as plain
+// data: one System of FMU Components (source = path of the .fmu relative to the .ssd) with
+// their Connectors, inline ParameterBindings, Connections between components, and the
+// DefaultExperiment with the step size (and optionally the algorithm) in an annotation:
+//
+//   <ssd:DefaultExperiment startTime="0" stopTime="1">
+//     <ssc:Annotations>
+//       <ssc:Annotation type="org.lwr-cosim">
+//         <lwr:CoSimulation stepSize="1e-3" algorithm="gauss-seidel"/>
+//       </ssc:Annotation>
+//     </ssc:Annotations>
+//   </ssd:DefaultExperiment>
+//
+// Elements are matched by local name, so any namespace prefixes work. What is outside this
+// subset (nested systems, system-level connectors, external parameter files, signal
+// dictionaries) is refused with an error rather than ignored.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "master/model_description.hpp"
+
+namespace lwr::master {
+
+struct SsdConnector {
+  std::string name;
+  std::string kind;                   ///< input, output, parameter, calculatedParameter, ...
+  std::optional<VariableType> type;   ///< from the ssc:Real/Integer/... child, if any
+  std::string unit;
+  int line = 0;
+};
+
+struct SsdParameter {
+  std::string name;  ///< the FMU variable it sets
+  VariableType type = VariableType::real;
+  std::string value;
+  int line = 0;
+};
+
+struct SsdComponent {
+  std::string name;
+  std::string source;             ///< as written
+  std::filesystem::path fmu_file; ///< resolved against the .ssd's folder
+  std::vector<SsdConnector> connectors;
+  std::vector<SsdParameter> parameters;
+  int line = 0;
+};
+
+struct SsdConnection {
+  std::string start_element;
+  std::string start_connector;
+  std::string end_element;
+  std::string end_connector;
+  int line = 0;
+};
+
+struct SystemStructure {
+  std::string name;
+  std::string system_name;
+  std::vector<SsdComponent> components;
+  std::vector<SsdConnection> connections;
+  DefaultExperiment default_experiment;  ///< start, stop, and step size from the annotation
+  std::optional<std::string> algorithm;  ///< "gauss-seidel" or "jacobi" from the annotation
+};
+
+/// Parses .ssd text; `directory` resolves the component sources, `origin` names the file.
+SystemStructure parse_system_structure(const std::string& xml_text,
+                                       const std::filesystem::path& directory,
+                                       const std::string& origin);
+SystemStructure read_system_structure(const std::filesystem::path& ssd_file);
+
+}  // namespace lwr::master

@@ -1,0 +1,211 @@
+#include "master/algorithm.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "master/error.hpp"
+
+namespace lwr::master {
+
+void check_connections(const std::vector<Connection>& connections,
+                       const std::vector<Feedthrough>& feedthroughs, const VariableNamer& name_of) {
+  std::map<VariableId, const Connection*> source_of;
+  for (const auto& c : connections) {
+    if (c.source.type != c.target.type) {
+      throw Error("cannot connect " + name_of(c.source) + " to " + name_of(c.target) +
+                  ": their types differ");
+    }
+    auto [it, inserted] = source_of.emplace(c.target, &c);
+    if (!inserted) {
+      throw Error("the input " + name_of(c.target) + " has two sources: " +
+                  name_of(it->second->source) + " and " + name_of(c.source));
+    }
+  }
+
+  std::map<VariableId, std::vector<VariableId>> edges;
+  for (const auto& c : connections) edges[c.source].push_back(c.target);
+  for (const auto& f : feedthroughs) edges[f.input].push_back(f.output);
+
+  // Depth-first search; a grey node met again closes a cycle, which the path stack spells.
+  enum class Mark { white, grey, black };
+  std::map<VariableId, Mark> mark;
+  std::vector<VariableId> path;
+  std::function<void(const VariableId&)> visit = [&](const VariableId& node) {
+    mark[node] = Mark::grey;
+    path.push_back(node);
+    for (const auto& next : edges[node]) {
+      const Mark m = mark.count(next) ? mark[next] : Mark::white;
+      if (m == Mark::grey) {
+        auto start = std::find(path.begin(), path.end(), next);
+        std::string loop;
+        for (auto it = start; it != path.end(); ++it) loop += name_of(*it) + " -> ";
+        loop += name_of(next);
+        throw Error("algebraic loop: " + loop +
+                    " (each output depends directly on the input before it); break it with a "
+                    "variable that is not a direct feedthrough");
+      }
+      if (m == Mark::white) visit(next);
+    }
+    path.pop_back();
+    mark[node] = Mark::black;
+  };
+  for (const auto& [node, next] : edges) {
+    if (!mark.count(node)) visit(node);
+  }
+}
+
+std::vector<std::size_t> gauss_seidel_order(std::size_t slave_count,
+                                            const std::vector<Connection>& connections,
+                                            const std::vector<Feedthrough>& feedthroughs) {
+  std::set<VariableId> feedthrough_inputs;
+  for (const auto& f : feedthroughs) feedthrough_inputs.insert(f.input);
+
+  // edges[a][b] = {any connection a -> b, any of them into a feedthrough input}
+  std::vector<std::vector<int>> any(slave_count, std::vector<int>(slave_count, 0));
+  std::vector<std::vector<int>> strong(slave_count, std::vector<int>(slave_count, 0));
+  for (const auto& c : connections) {
+    const std::size_t a = c.source.slave;
+    const std::size_t b = c.target.slave;
+    if (a == b || a >= slave_count || b >= slave_count) continue;
+    any[a][b] = 1;
+    if (feedthrough_inputs.count(c.target)) strong[a][b] = 1;
+  }
+
+  // Kahn's algorithm, lowest index first. When the remaining slaves form a cycle, the first
+  // one whose inputs are not feedthroughs from the others goes next: its outputs at the end of
+  // the step do not depend on the delayed values, so the delay costs the least there.
+  std::vector<std::size_t> order;
+  std::vector<bool> placed(slave_count, false);
+  auto in_degree = [&](const std::vector<std::vector<int>>& edges, std::size_t b) {
+    int n = 0;
+    for (std::size_t a = 0; a < slave_count; ++a) {
+      if (!placed[a] && a != b) n += edges[a][b];
+    }
+    return n;
+  };
+  while (order.size() < slave_count) {
+    std::optional<std::size_t> next;
+    for (std::size_t b = 0; b < slave_count && !next; ++b) {
+      if (!placed[b] && in_degree(any, b) == 0) next = b;
+    }
+    for (std::size_t b = 0; b < slave_count && !next; ++b) {
+      if (!placed[b] && in_degree(strong, b) == 0) next = b;
+    }
+    for (std::size_t b = 0; b < slave_count && !next; ++b) {
+      if (!placed[b]) next = b;
+    }
+    placed[*next] = true;
+    order.push_back(*next);
+  }
+  return order;
+}
+
+namespace {
+
+template <typename T>
+void add_output(std::vector<fmi2ValueReference>& refs, std::vector<T>& values,
+                fmi2ValueReference reference, std::size_t& index) {
+  auto it = std::find(refs.begin(), refs.end(), reference);
+  index = static_cast<std::size_t>(it - refs.begin());
+  if (it == refs.end()) {
+    refs.push_back(reference);
+    values.emplace_back();
+  }
+}
+
+}  // namespace
+
+Algorithm::Algorithm(std::vector<Slave*> slaves, const std::vector<Connection>& connections,
+                     AlgorithmKind kind, std::vector<std::size_t> order)
+    : slaves_(std::move(slaves)), kind_(kind), order_(std::move(order)), ports_(slaves_.size()) {
+  if (order_.size() != slaves_.size()) throw Error("the step order does not list every slave");
+  for (const auto& c : connections) {
+    if (c.source.slave >= slaves_.size() || c.target.slave >= slaves_.size()) {
+      throw Error("a connection refers to a slave that does not exist");
+    }
+    auto connect = [&](auto member) {
+      auto& source = ports_[c.source.slave].*member;
+      auto& target = ports_[c.target.slave].*member;
+      std::size_t index = 0;
+      add_output(source.output_refs, source.outputs, c.source.reference, index);
+      target.input_refs.push_back(c.target.reference);
+      target.input_sources.push_back({c.source.slave, index});
+      target.inputs.emplace_back();
+    };
+    switch (c.source.type) {
+      case ValueType::real: connect(&Ports::reals); break;
+      case ValueType::integer: connect(&Ports::integers); break;
+      case ValueType::boolean: connect(&Ports::booleans); break;
+      case ValueType::string: connect(&Ports::strings); break;
+    }
+  }
+}
+
+void Algorithm::read_outputs(std::size_t k) {
+  Ports& p = ports_[k];
+  Slave& s = *slaves_[k];
+  s.get_real(p.reals.output_refs.data(), p.reals.output_refs.size(), p.reals.outputs.data());
+  s.get_integer(p.integers.output_refs.data(), p.integers.output_refs.size(), p.integers.outputs.data());
+  s.get_boolean(p.booleans.output_refs.data(), p.booleans.output_refs.size(), p.booleans.outputs.data());
+  s.get_string(p.strings.output_refs.data(), p.strings.output_refs.size(), p.strings.outputs.data());
+}
+
+void Algorithm::write_inputs(std::size_t k) {
+  Ports& p = ports_[k];
+  auto gather = [&](auto member) {
+    auto& typed = p.*member;
+    for (std::size_t i = 0; i < typed.inputs.size(); ++i) {
+      const Source& from = typed.input_sources[i];
+      typed.inputs[i] = (ports_[from.slave].*member).outputs[from.index];
+    }
+  };
+  gather(&Ports::reals);
+  gather(&Ports::integers);
+  gather(&Ports::booleans);
+  gather(&Ports::strings);
+  Slave& s = *slaves_[k];
+  s.set_real(p.reals.input_refs.data(), p.reals.input_refs.size(), p.reals.inputs.data());
+  s.set_integer(p.integers.input_refs.data(), p.integers.input_refs.size(), p.integers.inputs.data());
+  s.set_boolean(p.booleans.input_refs.data(), p.booleans.input_refs.size(), p.booleans.inputs.data());
+  s.set_string(p.strings.input_refs.data(), p.strings.input_refs.size(), p.strings.inputs.data());
+}
+
+void Algorithm::propagate() {
+  for (std::size_t k = 0; k < slaves_.size(); ++k) read_outputs(k);
+  for (std::size_t k : order_) {
+    write_inputs(k);
+    read_outputs(k);
+  }
+}
+
+std::optional<Algorithm::Refusal> Algorithm::step(double time, double step_size) {
+  if (kind_ == AlgorithmKind::gauss_seidel) {
+    for (std::size_t k : order_) {
+      write_inputs(k);
+      const StepResult result = slaves_[k]->do_step(time, step_size);
+      if (result != StepResult::accepted) return Refusal{k, result};
+      read_outputs(k);
+    }
+    return std::nullopt;
+  }
+  for (std::size_t k : order_) write_inputs(k);
+  for (std::size_t k : order_) {
+    const StepResult result = slaves_[k]->do_step(time, step_size);
+    if (result != StepResult::accepted) return Refusal{k, result};
+  }
+  for (std::size_t k : order_) read_outputs(k);
+  return std::nullopt;
+}
+
+void Algorithm::save_state() {
+  for (Slave* s : slaves_) s->save_state();
+  saved_ports_ = ports_;
+}
+
+void Algorithm::restore_state() {
+  for (Slave* s : slaves_) s->restore_state();
+  ports_ = saved_ports_;
+}
+
+}  // namespace lwr::master

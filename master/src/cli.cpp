@@ -1,0 +1,500 @@
+#include "master/cli.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <iomanip>
+#include <set>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "master/error.hpp"
+#include "master/execution.hpp"
+#include "master/input.hpp"
+#include "master/system.hpp"
+#include "master/validation.hpp"
+
+#ifndef LWR_COSIM_VERSION
+#define LWR_COSIM_VERSION "unknown"
+#endif
+
+namespace lwr::master {
+namespace {
+
+constexpr int exit_error = 1;
+constexpr int exit_usage = 2;
+constexpr int exit_interrupted = 130;
+
+// Set by SIGINT/SIGTERM, polled by the time loop, which then stops cleanly: the CSV keeps its
+// rows and every temporary directory is removed on the way out. The master process owns this
+// one flag; FMUs have no global state.
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void request_stop(int signal_number) { stop_signal = signal_number; }
+
+class SignalGuard {
+ public:
+  SignalGuard() {
+    stop_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~SignalGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+const char* const usage_text =
+    "usage: lwr-cosim <command> [arguments]\n"
+    "\n"
+    "commands:\n"
+    "  run SYSTEM.ssd [options]        simulate a system of FMUs described in SSP 1.0\n"
+    "  run-single MODEL.fmu [options]  simulate one FMI 2.0 Co-Simulation FMU\n"
+    "  inspect MODEL.fmu               print model information, capabilities and variables\n"
+    "  validate MODEL.fmu              check the model description; exit code = problems\n"
+    "\n"
+    "options of run and run-single:\n"
+    "  --start-time T          start time [s] (default: DefaultExperiment, else 0)\n"
+    "  --stop-time T           stop time [s] (default: DefaultExperiment, else start + 1)\n"
+    "  --step-size H           communication step [s] (default: the system's annotation or\n"
+    "                          the FMU's DefaultExperiment stepSize, else (stop-start)/500)\n"
+    "  --output-file F         result CSV (default: <name>_out.csv)\n"
+    "  --input-file F          input CSV: a time column and one column per input\n"
+    "  --start-value NAME V    set a parameter or start value before initialization;\n"
+    "                          NAME is INSTANCE.VARIABLE for run, VARIABLE for run-single\n"
+    "  --algorithm A           gauss-seidel (default) or jacobi\n"
+    "  --tolerance TOL         relative tolerance passed to fmi2SetupExperiment\n"
+    "  --max-step-halvings N   retries of a discarded step in halves (default 10)\n"
+    "  --max-archive-size B    refuse FMUs that unpack to more than B bytes (default 1 GiB)\n"
+    "  --log-level L           error, warning (default), info or debug\n"
+    "  --log-fmi-calls         trace every fmi2 call on stderr\n"
+    "\n"
+    "other options:\n"
+    "  --help, -h              this text\n"
+    "  --version               the program's version\n"
+    "\n"
+    "exit codes: 0 success, 1 error, 2 bad command line, 130 interrupted;\n"
+    "validate exits with the number of problems found (at most 125).\n";
+
+struct RunOptions {
+  std::optional<double> start_time;
+  std::optional<double> stop_time;
+  std::optional<double> step_size;
+  std::optional<double> tolerance;
+  std::string output_file;
+  std::string input_file;
+  std::vector<std::pair<std::string, std::string>> start_values;
+  std::optional<std::string> algorithm;
+  int max_step_halvings = 10;
+  ExtractionLimits limits;
+  LogSettings log;
+};
+
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
+double number_option(const std::string& option, const std::string& text) {
+  auto value = parse_double(text);
+  if (!value) throw UsageError(option + " needs a number, not \"" + text + "\"");
+  return *value;
+}
+
+RunOptions parse_run_options(const std::vector<std::string>& args, std::size_t first) {
+  RunOptions o;
+  for (std::size_t i = first; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](int count = 1) -> const std::string& {
+      if (i + count >= args.size()) {
+        throw UsageError(a + " needs " + (count == 1 ? "a value" : std::to_string(count) + " values"));
+      }
+      return args[++i];
+    };
+    if (a == "--start-time") o.start_time = number_option(a, value());
+    else if (a == "--stop-time") o.stop_time = number_option(a, value());
+    else if (a == "--step-size") o.step_size = number_option(a, value());
+    else if (a == "--tolerance") o.tolerance = number_option(a, value());
+    else if (a == "--output-file") o.output_file = value();
+    else if (a == "--input-file") o.input_file = value();
+    else if (a == "--start-value") {
+      const std::string name = value(2);
+      const std::string v = args[++i];
+      o.start_values.emplace_back(name, v);
+    } else if (a == "--algorithm") {
+      o.algorithm = value();
+      if (*o.algorithm != "gauss-seidel" && *o.algorithm != "jacobi") {
+        throw UsageError("--algorithm is gauss-seidel or jacobi, not \"" + *o.algorithm + "\"");
+      }
+    } else if (a == "--max-step-halvings") {
+      auto n = parse_integer(value());
+      if (!n || *n < 0 || *n > 50) throw UsageError("--max-step-halvings needs an integer from 0 to 50");
+      o.max_step_halvings = static_cast<int>(*n);
+    } else if (a == "--max-archive-size") {
+      auto n = parse_integer(value());
+      if (!n || *n <= 0) throw UsageError("--max-archive-size needs a positive number of bytes");
+      o.limits.max_total_bytes = static_cast<std::uint64_t>(*n);
+    } else if (a == "--log-level") {
+      if (!parse_log_level(value(), o.log.level)) {
+        throw UsageError("--log-level is error, warning, info or debug, not \"" + args[i] + "\"");
+      }
+    } else if (a == "--log-fmi-calls") {
+      o.log.fmi_calls = true;
+    } else {
+      throw UsageError("unknown option \"" + a + "\"");
+    }
+  }
+  return o;
+}
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << std::setprecision(17) << value;
+  return out.str();
+}
+
+// Binds the columns of an input file to the system's variables and sets them at each step.
+class InputBinding {
+ public:
+  InputBinding(const InputTable& table, const System& system) : table_(table) {
+    std::set<VariableId> connected;
+    for (const auto& c : system.connections()) connected.insert(c.target);
+    for (std::size_t j = 0; j < table.names.size(); ++j) {
+      const System::Variable v = system.find(table.names[j]);
+      const ScalarVariable& sv = *v.variable;
+      const std::string name = system.name_of(v);
+      const bool tunable = sv.variability == Variability::tunable &&
+                           (sv.causality == Causality::parameter);
+      if (sv.causality != Causality::input && !tunable) {
+        throw Error("the input file's column \"" + table.names[j] + "\" is neither an input nor a tunable parameter");
+      }
+      if (sv.type == VariableType::string) {
+        throw Error("the input file's column \"" + table.names[j] + "\" is a String variable");
+      }
+      const VariableId id = system.id_of(v);
+      if (connected.count(id)) {
+        throw Error("the input " + name + " has two sources: a connection and the input file");
+      }
+      Column column;
+      column.slave = system.components()[v.component].slave.get();
+      column.type = id.type;
+      column.reference = sv.value_reference;
+      column.index = j;
+      // As FMPy: only Real variables of continuous variability are interpolated.
+      column.discrete = sv.type != VariableType::real || sv.variability == Variability::discrete ||
+                        sv.variability == Variability::tunable;
+      columns_.push_back(column);
+    }
+  }
+
+  void apply(double time) {
+    for (const auto& c : columns_) {
+      const double value = interpolate_input(table_.times, table_.columns[c.index], time, c.discrete);
+      if (c.type == ValueType::real) {
+        c.slave->set_real(&c.reference, 1, &value);
+      } else if (c.type == ValueType::integer) {
+        const int i = static_cast<int>(value);
+        c.slave->set_integer(&c.reference, 1, &i);
+      } else {
+        const int b = value != 0.0 ? fmi2True : fmi2False;
+        c.slave->set_boolean(&c.reference, 1, &b);
+      }
+    }
+  }
+
+ private:
+  struct Column {
+    Slave* slave;
+    ValueType type;
+    fmi2ValueReference reference;
+    std::size_t index;
+    bool discrete;
+  };
+  const InputTable& table_;
+  std::vector<Column> columns_;
+};
+
+class RunHooks final : public ExecutionHooks {
+ public:
+  RunHooks(CsvObserver& observer, InputBinding* inputs, bool show_progress)
+      : observer_(observer), inputs_(inputs), show_progress_(show_progress) {}
+  ~RunHooks() override {
+    if (drawn_) std::fputs("\r\033[K", stderr);
+  }
+  void apply_inputs(double time) override {
+    if (inputs_ != nullptr) inputs_->apply(time);
+  }
+  void record(double time) override { observer_.record(time); }
+  bool stop_requested() override { return stop_signal != 0; }
+  void progress(double fraction) override {
+    if (!show_progress_) return;
+    const int percent = static_cast<int>(fraction * 100.0);
+    if (percent == last_percent_) return;
+    last_percent_ = percent;
+    constexpr int width = 40;
+    const int filled = percent * width / 100;
+    std::string bar = "\r[" + std::string(static_cast<std::size_t>(filled), '#') +
+                      std::string(static_cast<std::size_t>(width - filled), ' ') + "] " +
+                      std::to_string(percent) + "%";
+    std::fputs(bar.c_str(), stderr);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+
+ private:
+  CsvObserver& observer_;
+  InputBinding* inputs_;
+  bool show_progress_;
+  int last_percent_ = -1;
+  bool drawn_ = false;
+};
+
+int simulate(System& system, const RunOptions& o, const std::string& name, std::ostream& err) {
+  for (const auto& [variable, value] : o.start_values) system.set_start_value(variable, value);
+
+  const DefaultExperiment& de = system.default_experiment();
+  ExecutionSettings settings;
+  settings.start_time = o.start_time.value_or(de.start_time.value_or(0.0));
+  settings.stop_time = o.stop_time.value_or(de.stop_time.value_or(settings.start_time + 1.0));
+  settings.step_size = o.step_size.value_or(
+      de.step_size.value_or((settings.stop_time - settings.start_time) / 500.0));
+  settings.tolerance = o.tolerance ? o.tolerance : de.tolerance;
+  settings.max_step_halvings = o.max_step_halvings;
+  const TimeGrid check_grid(settings);  // rejects a bad interval before any file is written
+  (void)check_grid;
+
+  const std::string algorithm_name =
+      o.algorithm.value_or(system.default_algorithm().value_or("gauss-seidel"));
+  const AlgorithmKind kind =
+      algorithm_name == "jacobi" ? AlgorithmKind::jacobi : AlgorithmKind::gauss_seidel;
+  const auto slaves = system.slaves();
+  const auto feedthroughs = system.feedthroughs();
+  auto order = gauss_seidel_order(slaves.size(), system.connections(), feedthroughs);
+  Algorithm algorithm(slaves, system.connections(), kind, order);
+  if (o.log.level >= LogLevel::debug) {
+    std::string text = "lwr-cosim: " + algorithm_name + ", step order:";
+    for (std::size_t k : order) text += " " + slaves[k]->instance_name();
+    log_line(text);
+    for (const auto& c : system.connections()) {
+      log_line("lwr-cosim: connection " + system.name_of(c.source) + " -> " + system.name_of(c.target));
+    }
+  }
+
+  std::optional<InputTable> table;
+  std::optional<InputBinding> inputs;
+  if (!o.input_file.empty()) {
+    table = read_input_csv(o.input_file);
+    inputs.emplace(*table, system);
+  }
+
+  const std::string output = o.output_file.empty() ? name + "_out.csv" : o.output_file;
+  CsvObserver observer(output, system.observed_outputs());
+  const bool progress = ::isatty(STDERR_FILENO) == 1 && o.log.level < LogLevel::debug &&
+                        !o.log.fmi_calls;
+  ExecutionResult result;
+  {
+    RunHooks hooks(observer, inputs ? &*inputs : nullptr, progress);
+    try {
+      result = execute(algorithm, settings, hooks);
+    } catch (const Error& e) {
+      result.status = ExecutionStatus::failed;
+      result.message = e.what();
+    }
+  }
+  if (result.rejected_steps > 0) {
+    err << "lwr-cosim: " << result.rejected_steps
+        << " step(s) were discarded by an FMU and retried in halves\n";
+  }
+  if (result.status == ExecutionStatus::completed) {
+    if (!result.message.empty()) err << "lwr-cosim: " << result.message << "\n";
+    return 0;
+  }
+  const std::string rows =
+      observer.rows() == 0
+          ? "no rows"
+          : std::to_string(observer.rows()) + " rows, up to t=" +
+                number_text(result.last_recorded_time.value_or(settings.start_time)) + " s";
+  if (result.status == ExecutionStatus::interrupted) {
+    err << "lwr-cosim: " << result.message << "; '" << output << "' holds " << rows << "\n";
+    return exit_interrupted;
+  }
+  err << "lwr-cosim: error: the simulation failed: " << result.message << "\n"
+      << "lwr-cosim: '" << output << "' holds " << rows << "\n";
+  return exit_error;
+}
+
+std::string yes_no(bool value) { return value ? "true" : "false"; }
+
+int inspect(const std::string& file, std::ostream& out) {
+  // Inspecting never loads the binary: reading an untrusted FMU must not run its code.
+  Archive archive = Archive::extract(file);
+  const ModelDescription md = read_model_description(archive.directory() / "modelDescription.xml");
+  auto row = [&](const std::string& key, const std::string& value) {
+    if (!value.empty()) out << std::left << std::setw(26) << key << value << "\n";
+  };
+  row("Model name", md.model_name);
+  row("FMI version", md.fmi_version);
+  row("GUID", md.guid);
+  row("Description", md.description);
+  row("Author", md.author);
+  row("Version", md.version);
+  row("Generation tool", md.generation_tool);
+  row("Generation date and time", md.generation_date_and_time);
+  row("Variable naming", md.variable_naming_convention);
+  row("Event indicators", std::to_string(md.number_of_event_indicators));
+  row("Model Exchange", yes_no(md.has_model_exchange));
+  if (md.co_simulation) {
+    const auto& c = *md.co_simulation;
+    out << "\nCo-Simulation\n";
+    row("  modelIdentifier", c.model_identifier);
+    row("  binary", std::filesystem::exists(shared_object_path(archive.directory(), c.model_identifier))
+                        ? "binaries/linux64/" + c.model_identifier + ".so"
+                        : "none for linux64");
+    row("  needsExecutionTool", yes_no(c.needs_execution_tool));
+    out << "  canHandleVariableCommunicationStepSize  " << yes_no(c.can_handle_variable_communication_step_size) << "\n"
+        << "  canInterpolateInputs                    " << yes_no(c.can_interpolate_inputs) << "\n"
+        << "  maxOutputDerivativeOrder                " << c.max_output_derivative_order << "\n"
+        << "  canRunAsynchronuously                   " << yes_no(c.can_run_asynchronuously) << "\n"
+        << "  canBeInstantiatedOnlyOncePerProcess     " << yes_no(c.can_be_instantiated_only_once_per_process) << "\n"
+        << "  canNotUseMemoryManagementFunctions      " << yes_no(c.can_not_use_memory_management_functions) << "\n"
+        << "  canGetAndSetFMUstate                    " << yes_no(c.can_get_and_set_fmu_state) << "\n"
+        << "  canSerializeFMUstate                    " << yes_no(c.can_serialize_fmu_state) << "\n"
+        << "  providesDirectionalDerivative           " << yes_no(c.provides_directional_derivative) << "\n";
+  } else {
+    out << "\nCo-Simulation             not supported\n";
+  }
+  const auto& de = md.default_experiment;
+  auto opt = [](const std::optional<double>& v) { return v ? number_text(*v) : std::string("-"); };
+  out << "\nDefault experiment        startTime=" << opt(de.start_time) << " stopTime=" << opt(de.stop_time)
+      << " tolerance=" << opt(de.tolerance) << " stepSize=" << opt(de.step_size) << "\n";
+
+  std::vector<std::vector<std::string>> table = {
+      {"name", "vr", "type", "causality", "variability", "initial", "start", "unit", "description"}};
+  for (const auto& v : md.variables) {
+    std::string unit = v.unit;
+    if (unit.empty()) {
+      for (const auto& t : md.type_definitions) {
+        if (t.name == v.declared_type) unit = t.unit;
+      }
+    }
+    const auto initial = effective_initial(v);
+    table.push_back({v.name, std::to_string(v.value_reference), to_string(v.type),
+                     to_string(v.causality), to_string(v.variability),
+                     initial ? to_string(*initial) : "", v.start.value_or(""), unit, v.description});
+  }
+  std::vector<std::size_t> width(table.front().size(), 0);
+  for (const auto& r : table) {
+    for (std::size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
+  }
+  out << "\nVariables (" << md.variables.size() << ")\n";
+  for (const auto& r : table) {
+    out << " ";
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      out << " " << std::left << std::setw(static_cast<int>(i + 1 < r.size() ? width[i] : 0)) << r[i];
+    }
+    out << "\n";
+  }
+  return 0;
+}
+
+int validate_command(const std::string& file, std::ostream& out) {
+  std::vector<std::string> problems;
+  try {
+    Archive archive = Archive::extract(file);
+    const auto xml = archive.directory() / "modelDescription.xml";
+    if (!std::filesystem::is_regular_file(xml)) {
+      problems.push_back("The archive has no modelDescription.xml.");
+    } else {
+      const ModelDescription md = read_model_description(xml);
+      problems = validate(md);
+      if (!md.co_simulation) problems.push_back("The FMU does not support Co-Simulation.");
+    }
+  } catch (const Error& e) {
+    problems.push_back(e.what());
+  }
+  if (problems.empty()) {
+    out << "No problems found in '" << file << "'.\n";
+    return 0;
+  }
+  out << problems.size() << " problem" << (problems.size() == 1 ? "" : "s") << " found in '" << file << "':\n";
+  for (const auto& p : problems) out << "  " << p << "\n";
+  return static_cast<int>(std::min<std::size_t>(problems.size(), 125));
+}
+
+}  // namespace
+
+int run_cli(int argc, const char* const argv[], std::ostream& out, std::ostream& err) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    err << usage_text;
+    return exit_usage;
+  }
+  const std::string command = args[0];
+  if (command == "--help" || command == "-h" || command == "help") {
+    out << usage_text;
+    return 0;
+  }
+  if (command == "--version") {
+    out << "lwr-cosim " << LWR_COSIM_VERSION << " (FMI 2.0 Co-Simulation, SSP 1.0 subset)\n";
+    return 0;
+  }
+  if (std::find(args.begin(), args.end(), "--help") != args.end() ||
+      std::find(args.begin(), args.end(), "-h") != args.end()) {
+    out << usage_text;
+    return 0;
+  }
+  try {
+    const bool runs = command == "run" || command == "run-single";
+    if (!runs && command != "inspect" && command != "validate") {
+      throw UsageError("unknown command \"" + command + "\"");
+    }
+    if (args.size() < 2 || args[1].rfind("--", 0) == 0) {
+      throw UsageError(command + " needs a " + (command == "run" ? "SYSTEM.ssd" : "MODEL.fmu") + " file");
+    }
+    const std::string file = args[1];
+    if (command == "inspect") {
+      if (args.size() > 2) throw UsageError("inspect takes only the FMU file");
+      return inspect(file, out);
+    }
+    if (command == "validate") {
+      if (args.size() > 2) throw UsageError("validate takes only the FMU file");
+      return validate_command(file, out);
+    }
+    const RunOptions options = parse_run_options(args, 2);
+    SignalGuard signals;
+    std::unique_ptr<System> system;
+    std::string name;
+    if (command == "run") {
+      const SystemStructure structure = read_system_structure(file);
+      system = System::from_structure(structure, options.log, options.limits);
+      name = structure.name;
+    } else {
+      system = System::from_fmu(file, options.log, options.limits);
+      name = system->components().front().fmu->model_description().model_name;
+    }
+    return simulate(*system, options, name, err);
+  } catch (const UsageError& e) {
+    err << "lwr-cosim: " << e.what() << "\n(see lwr-cosim --help)\n";
+    return exit_usage;
+  } catch (const Error& e) {
+    err << "lwr-cosim: error: " << e.what() << "\n";
+    return exit_error;
+  } catch (const std::exception& e) {
+    err << "lwr-cosim: internal error: " << e.what() << "\n";
+    return exit_error;
+  }
+}
+
+}  // namespace lwr::master

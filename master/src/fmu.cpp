@@ -1,0 +1,72 @@
+#include "master/fmu.hpp"
+
+#include <cstdio>
+
+#include "master/error.hpp"
+#include "master/validation.hpp"
+
+namespace lwr::master {
+
+std::string file_uri(const std::filesystem::path& absolute_path) {
+  std::string uri = "file://";
+  for (unsigned char c : absolute_path.string()) {
+    const bool unreserved = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
+                            (c >= '0' && c <= '9') || c == '-' || c == '.' || c == '_' ||
+                            c == '~' || c == '/';
+    if (unreserved) {
+      uri.push_back(static_cast<char>(c));
+    } else {
+      char escaped[4];
+      std::snprintf(escaped, sizeof escaped, "%%%02X", c);
+      uri += escaped;
+    }
+  }
+  return uri;
+}
+
+Fmu::Fmu(std::filesystem::path file, Archive archive, ModelDescription model_description)
+    : file_(std::move(file)),
+      archive_(std::move(archive)),
+      model_description_(std::move(model_description)) {
+  const std::string where = "'" + file_.string() + "': ";
+  if (!model_description_.co_simulation) {
+    throw Error(where + "not a Co-Simulation FMU (the model description has no <CoSimulation>)");
+  }
+  if (co_simulation().needs_execution_tool) {
+    throw Error(where + "needs an external tool (needsExecutionTool=\"true\"), which this master cannot provide");
+  }
+  try {
+    library_ = std::make_unique<Library>(
+        shared_object_path(archive_.directory(), co_simulation().model_identifier), co_simulation());
+  } catch (const Error& e) {
+    throw Error(where + e.what());
+  }
+  // Without a trailing slash, as FMPy passes it; FMI 2.0 FMUs append "/file" to it.
+  resource_location_ = file_uri(archive_.directory() / "resources");
+}
+
+std::shared_ptr<Fmu> Fmu::load(const std::filesystem::path& fmu_file, const ExtractionLimits& limits) {
+  Archive archive = Archive::extract(fmu_file, limits);
+  const auto xml = archive.directory() / "modelDescription.xml";
+  if (!std::filesystem::is_regular_file(xml)) {
+    throw Error("'" + fmu_file.string() + "': the archive has no modelDescription.xml");
+  }
+  ModelDescription md;
+  try {
+    md = read_model_description(xml);
+  } catch (const Error& e) {
+    throw Error("'" + fmu_file.string() + "': " + e.what());
+  }
+  const auto problems = validate(md);
+  if (!problems.empty()) {
+    std::string text = "'" + fmu_file.string() + "': the model description is invalid (" +
+                       std::to_string(problems.size()) + " problem" +
+                       (problems.size() == 1 ? "" : "s") + "; run 'lwr-cosim validate' for all):";
+    const std::size_t shown = std::min<std::size_t>(problems.size(), 10);
+    for (std::size_t i = 0; i < shown; ++i) text += "\n  " + problems[i];
+    throw Error(text);
+  }
+  return std::make_shared<Fmu>(fmu_file, std::move(archive), std::move(md));
+}
+
+}  // namespace lwr::master

@@ -1,0 +1,113 @@
+#include "master/library.hpp"
+
+#include <dlfcn.h>
+
+#include <cstring>
+#include <vector>
+
+#include "master/error.hpp"
+
+namespace lwr::master {
+
+std::filesystem::path shared_object_path(const std::filesystem::path& fmu_directory,
+                                         const std::string& model_identifier) {
+  return fmu_directory / "binaries" / "linux64" / (model_identifier + ".so");
+}
+
+Library::Library(const std::filesystem::path& shared_object,
+                 const CoSimulationCapabilities& capabilities)
+    : path_(shared_object) {
+  // The identifier becomes a file name; one with a slash could point anywhere.
+  if (capabilities.model_identifier.empty() ||
+      capabilities.model_identifier.find('/') != std::string::npos ||
+      capabilities.model_identifier == "." || capabilities.model_identifier == "..") {
+    throw Error("modelIdentifier \"" + capabilities.model_identifier + "\" is not a file name");
+  }
+  if (!std::filesystem::is_regular_file(shared_object)) {
+    throw Error("the FMU has no binary for this platform: binaries/linux64/" +
+                shared_object.filename().string() + " is missing");
+  }
+  ::dlerror();
+  handle_ = ::dlopen(shared_object.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle_ == nullptr) {
+    const char* reason = ::dlerror();
+    throw Error("cannot load '" + shared_object.filename().string() + "': " +
+                (reason != nullptr ? reason : "unknown dlopen error"));
+  }
+
+  std::vector<std::string> missing;
+  auto resolve = [&](auto& slot, const char* name, bool required) {
+    ::dlerror();
+    void* symbol = ::dlsym(handle_, name);
+    if (symbol == nullptr && required) missing.emplace_back(name);
+    // POSIX guarantees that a function pointer survives the round trip through void*.
+    slot = reinterpret_cast<std::remove_reference_t<decltype(slot)>>(symbol);
+  };
+  auto& f = functions_;
+  const bool state = capabilities.can_get_and_set_fmu_state;
+  const bool serialize = capabilities.can_serialize_fmu_state;
+  resolve(f.fmi2GetTypesPlatform, "fmi2GetTypesPlatform", true);
+  resolve(f.fmi2GetVersion, "fmi2GetVersion", true);
+  resolve(f.fmi2SetDebugLogging, "fmi2SetDebugLogging", true);
+  resolve(f.fmi2Instantiate, "fmi2Instantiate", true);
+  resolve(f.fmi2FreeInstance, "fmi2FreeInstance", true);
+  resolve(f.fmi2SetupExperiment, "fmi2SetupExperiment", true);
+  resolve(f.fmi2EnterInitializationMode, "fmi2EnterInitializationMode", true);
+  resolve(f.fmi2ExitInitializationMode, "fmi2ExitInitializationMode", true);
+  resolve(f.fmi2Terminate, "fmi2Terminate", true);
+  resolve(f.fmi2Reset, "fmi2Reset", false);
+  resolve(f.fmi2GetReal, "fmi2GetReal", true);
+  resolve(f.fmi2GetInteger, "fmi2GetInteger", true);
+  resolve(f.fmi2GetBoolean, "fmi2GetBoolean", true);
+  resolve(f.fmi2GetString, "fmi2GetString", true);
+  resolve(f.fmi2SetReal, "fmi2SetReal", true);
+  resolve(f.fmi2SetInteger, "fmi2SetInteger", true);
+  resolve(f.fmi2SetBoolean, "fmi2SetBoolean", true);
+  resolve(f.fmi2SetString, "fmi2SetString", true);
+  resolve(f.fmi2GetFMUstate, "fmi2GetFMUstate", state);
+  resolve(f.fmi2SetFMUstate, "fmi2SetFMUstate", state);
+  resolve(f.fmi2FreeFMUstate, "fmi2FreeFMUstate", state);
+  resolve(f.fmi2SerializedFMUstateSize, "fmi2SerializedFMUstateSize", serialize);
+  resolve(f.fmi2SerializeFMUstate, "fmi2SerializeFMUstate", serialize);
+  resolve(f.fmi2DeSerializeFMUstate, "fmi2DeSerializeFMUstate", serialize);
+  resolve(f.fmi2GetDirectionalDerivative, "fmi2GetDirectionalDerivative",
+          capabilities.provides_directional_derivative);
+  resolve(f.fmi2SetRealInputDerivatives, "fmi2SetRealInputDerivatives",
+          capabilities.can_interpolate_inputs);
+  resolve(f.fmi2GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives",
+          capabilities.max_output_derivative_order > 0);
+  resolve(f.fmi2DoStep, "fmi2DoStep", true);
+  resolve(f.fmi2CancelStep, "fmi2CancelStep", false);
+  resolve(f.fmi2GetStatus, "fmi2GetStatus", false);
+  resolve(f.fmi2GetRealStatus, "fmi2GetRealStatus", false);
+  resolve(f.fmi2GetIntegerStatus, "fmi2GetIntegerStatus", false);
+  resolve(f.fmi2GetBooleanStatus, "fmi2GetBooleanStatus", false);
+  resolve(f.fmi2GetStringStatus, "fmi2GetStringStatus", false);
+
+  std::string problem;
+  if (!missing.empty()) {
+    problem = "'" + shared_object.filename().string() + "' does not export";
+    for (const auto& name : missing) problem += " " + name;
+  } else {
+    const char* version = f.fmi2GetVersion();
+    const char* platform = f.fmi2GetTypesPlatform();
+    if (version == nullptr || std::strncmp(version, "2.", 2) != 0) {
+      problem = "'" + shared_object.filename().string() + "' implements FMI version \"" +
+                (version ? version : "(null)") + "\", not 2.0";
+    } else if (platform == nullptr || std::strcmp(platform, fmi2TypesPlatform) != 0) {
+      problem = "'" + shared_object.filename().string() + "' uses the types platform \"" +
+                (platform ? platform : "(null)") + "\", not \"" fmi2TypesPlatform "\"";
+    }
+  }
+  if (!problem.empty()) {
+    ::dlclose(handle_);
+    handle_ = nullptr;
+    throw Error(problem);
+  }
+}
+
+Library::~Library() {
+  if (handle_ != nullptr) ::dlclose(handle_);
+}
+
+}  // namespace lwr::master

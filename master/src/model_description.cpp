@@ -1,0 +1,426 @@
+#include "master/model_description.hpp"
+
+#include <tinyxml2.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "master/error.hpp"
+
+namespace lwr::master {
+
+const char* to_string(Causality causality) {
+  switch (causality) {
+    case Causality::parameter: return "parameter";
+    case Causality::calculated_parameter: return "calculatedParameter";
+    case Causality::input: return "input";
+    case Causality::output: return "output";
+    case Causality::local: return "local";
+    case Causality::independent: return "independent";
+  }
+  return "?";
+}
+
+const char* to_string(Variability variability) {
+  switch (variability) {
+    case Variability::constant: return "constant";
+    case Variability::fixed: return "fixed";
+    case Variability::tunable: return "tunable";
+    case Variability::discrete: return "discrete";
+    case Variability::continuous: return "continuous";
+  }
+  return "?";
+}
+
+const char* to_string(Initial initial) {
+  switch (initial) {
+    case Initial::exact: return "exact";
+    case Initial::approx: return "approx";
+    case Initial::calculated: return "calculated";
+  }
+  return "?";
+}
+
+const char* to_string(VariableType type) {
+  switch (type) {
+    case VariableType::real: return "Real";
+    case VariableType::integer: return "Integer";
+    case VariableType::boolean: return "Boolean";
+    case VariableType::string: return "String";
+    case VariableType::enumeration: return "Enumeration";
+  }
+  return "?";
+}
+
+std::optional<Initial> effective_initial(const ScalarVariable& v) {
+  if (v.initial) return v.initial;
+  // FMI 2.0 section 2.2.7, the table of causality x variability: cases A and B are exact, C and
+  // E default to calculated, D (inputs) has a required start value, F (independent) none.
+  using C = Causality;
+  using V = Variability;
+  switch (v.causality) {
+    case C::parameter:
+      if (v.variability == V::fixed || v.variability == V::tunable) return Initial::exact;
+      return std::nullopt;
+    case C::calculated_parameter:
+      if (v.variability == V::fixed || v.variability == V::tunable) return Initial::calculated;
+      return std::nullopt;
+    case C::input:
+      if (v.variability == V::discrete || v.variability == V::continuous) return Initial::exact;
+      return std::nullopt;
+    case C::output:
+      if (v.variability == V::constant) return Initial::exact;
+      if (v.variability == V::discrete || v.variability == V::continuous) {
+        return Initial::calculated;
+      }
+      return std::nullopt;
+    case C::local:
+      if (v.variability == V::constant) return Initial::exact;
+      return Initial::calculated;
+    case C::independent:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+const ScalarVariable* ModelDescription::find_variable(const std::string& name) const {
+  for (const auto& v : variables) {
+    if (v.name == name) return &v;
+  }
+  return nullptr;
+}
+
+std::optional<double> parse_double(const std::string& text) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return std::nullopt;
+  if (errno == ERANGE && (value == HUGE_VAL || value == -HUGE_VAL)) return std::nullopt;
+  return value;
+}
+
+std::optional<long long> parse_integer(const std::string& text) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (end != text.c_str() + text.size() || errno == ERANGE) return std::nullopt;
+  return value;
+}
+
+std::optional<bool> parse_boolean(const std::string& text) {
+  if (text == "true" || text == "1") return true;
+  if (text == "false" || text == "0") return false;
+  return std::nullopt;
+}
+
+namespace {
+
+using tinyxml2::XMLElement;
+
+class Reader {
+ public:
+  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
+
+  [[noreturn]] void fail(const XMLElement* element, const std::string& what) const {
+    std::ostringstream message;
+    message << origin_;
+    if (element != nullptr) message << ", line " << element->GetLineNum();
+    message << ": " << what;
+    throw Error(message.str());
+  }
+
+  std::optional<std::string> attribute(const XMLElement* e, const char* name) const {
+    const char* value = e->Attribute(name);
+    if (value == nullptr) return std::nullopt;
+    return std::string(value);
+  }
+
+  std::string required(const XMLElement* e, const char* name) const {
+    auto value = attribute(e, name);
+    if (!value) fail(e, std::string("<") + e->Name() + "> has no " + name + " attribute");
+    return *value;
+  }
+
+  std::string text(const XMLElement* e, const char* name) const {
+    return attribute(e, name).value_or("");
+  }
+
+  bool boolean(const XMLElement* e, const char* name) const {
+    auto value = attribute(e, name);
+    if (!value) return false;
+    auto parsed = parse_boolean(*value);
+    if (!parsed) fail(e, std::string(name) + "=\"" + *value + "\" is not a boolean");
+    return *parsed;
+  }
+
+  std::optional<double> real(const XMLElement* e, const char* name) const {
+    auto value = attribute(e, name);
+    if (!value) return std::nullopt;
+    auto parsed = parse_double(*value);
+    if (!parsed) fail(e, std::string(name) + "=\"" + *value + "\" is not a number");
+    return parsed;
+  }
+
+  std::optional<long long> integer(const XMLElement* e, const char* name) const {
+    auto value = attribute(e, name);
+    if (!value) return std::nullopt;
+    auto parsed = parse_integer(*value);
+    if (!parsed) fail(e, std::string(name) + "=\"" + *value + "\" is not an integer");
+    return parsed;
+  }
+
+  std::size_t unsigned_integer(const XMLElement* e, const char* name, long long max) const {
+    auto value = integer(e, name);
+    if (!value) fail(e, std::string("<") + e->Name() + "> has no " + name + " attribute");
+    if (*value < 0 || *value > max) {
+      fail(e, std::string(name) + "=\"" + std::to_string(*value) + "\" is out of range");
+    }
+    return static_cast<std::size_t>(*value);
+  }
+
+  VariableType type_of(const XMLElement* type_element) const {
+    const std::string name = type_element->Name();
+    if (name == "Real") return VariableType::real;
+    if (name == "Integer") return VariableType::integer;
+    if (name == "Boolean") return VariableType::boolean;
+    if (name == "String") return VariableType::string;
+    if (name == "Enumeration") return VariableType::enumeration;
+    fail(type_element, "<" + name + "> is not a variable type");
+  }
+
+  Unknown unknown(const XMLElement* e) const {
+    Unknown u;
+    u.line = e->GetLineNum();
+    u.index = unsigned_integer(e, "index", 1LL << 40);
+    if (auto deps = attribute(e, "dependencies")) {
+      std::istringstream words(*deps);
+      std::vector<std::size_t> indices;
+      std::string word;
+      while (words >> word) {
+        auto index = parse_integer(word);
+        if (!index || *index < 0) fail(e, "dependencies=\"" + *deps + "\" is not a list of indices");
+        indices.push_back(static_cast<std::size_t>(*index));
+      }
+      u.dependencies = std::move(indices);
+    }
+    if (auto kinds = attribute(e, "dependenciesKind")) {
+      std::istringstream words(*kinds);
+      std::vector<std::string> list;
+      std::string word;
+      while (words >> word) {
+        if (word != "dependent" && word != "constant" && word != "fixed" && word != "tunable" &&
+            word != "discrete") {
+          fail(e, "dependenciesKind has the unknown word \"" + word + "\"");
+        }
+        list.push_back(word);
+      }
+      u.dependencies_kind = std::move(list);
+    }
+    return u;
+  }
+
+  std::vector<Unknown> unknowns(const XMLElement* parent, const char* name) const {
+    std::vector<Unknown> list;
+    const XMLElement* group = parent->FirstChildElement(name);
+    if (group == nullptr) return list;
+    for (auto* e = group->FirstChildElement("Unknown"); e; e = e->NextSiblingElement("Unknown")) {
+      list.push_back(unknown(e));
+    }
+    return list;
+  }
+
+  ScalarVariable variable(const XMLElement* e) const {
+    ScalarVariable v;
+    v.line = e->GetLineNum();
+    v.name = required(e, "name");
+    const auto vr = integer(e, "valueReference");
+    if (!vr) fail(e, "variable \"" + v.name + "\" has no valueReference");
+    if (*vr < 0 || *vr > 0xFFFFFFFFLL) fail(e, "variable \"" + v.name + "\": valueReference out of range");
+    v.value_reference = static_cast<fmi2ValueReference>(*vr);
+    v.description = text(e, "description");
+    if (auto c = attribute(e, "causality")) {
+      if (*c == "parameter") v.causality = Causality::parameter;
+      else if (*c == "calculatedParameter") v.causality = Causality::calculated_parameter;
+      else if (*c == "input") v.causality = Causality::input;
+      else if (*c == "output") v.causality = Causality::output;
+      else if (*c == "local") v.causality = Causality::local;
+      else if (*c == "independent") v.causality = Causality::independent;
+      else fail(e, "variable \"" + v.name + "\" has the unknown causality \"" + *c + "\"");
+    }
+    if (auto var = attribute(e, "variability")) {
+      if (*var == "constant") v.variability = Variability::constant;
+      else if (*var == "fixed") v.variability = Variability::fixed;
+      else if (*var == "tunable") v.variability = Variability::tunable;
+      else if (*var == "discrete") v.variability = Variability::discrete;
+      else if (*var == "continuous") v.variability = Variability::continuous;
+      else fail(e, "variable \"" + v.name + "\" has the unknown variability \"" + *var + "\"");
+    }
+    if (auto i = attribute(e, "initial")) {
+      if (*i == "exact") v.initial = Initial::exact;
+      else if (*i == "approx") v.initial = Initial::approx;
+      else if (*i == "calculated") v.initial = Initial::calculated;
+      else fail(e, "variable \"" + v.name + "\" has the unknown initial \"" + *i + "\"");
+    }
+    const XMLElement* type_element = nullptr;
+    for (auto* child = e->FirstChildElement(); child; child = child->NextSiblingElement()) {
+      const std::string child_name = child->Name();
+      if (child_name == "Annotations" || child_name == "Tool") continue;
+      if (type_element != nullptr) fail(child, "variable \"" + v.name + "\" has two type elements");
+      type_element = child;
+    }
+    if (type_element == nullptr) fail(e, "variable \"" + v.name + "\" has no type element");
+    v.type = type_of(type_element);
+    v.declared_type = text(type_element, "declaredType");
+    v.unit = text(type_element, "unit");
+    v.display_unit = text(type_element, "displayUnit");
+    v.start = attribute(type_element, "start");
+    if (v.start) {
+      bool ok = true;
+      switch (v.type) {
+        case VariableType::real: ok = parse_double(*v.start).has_value(); break;
+        case VariableType::integer:
+        case VariableType::enumeration: {
+          auto i = parse_integer(*v.start);
+          ok = i && *i >= -2147483648LL && *i <= 2147483647LL;
+          break;
+        }
+        case VariableType::boolean: ok = parse_boolean(*v.start).has_value(); break;
+        case VariableType::string: break;
+      }
+      if (!ok) {
+        fail(type_element, "variable \"" + v.name + "\" has the start value \"" + *v.start +
+                               "\", which is not a " + to_string(v.type));
+      }
+    }
+    if (v.type == VariableType::real && type_element->Attribute("derivative") != nullptr) {
+      v.derivative = unsigned_integer(type_element, "derivative", 1LL << 40);
+    }
+    return v;
+  }
+
+ private:
+  std::string origin_;
+};
+
+}  // namespace
+
+ModelDescription parse_model_description(const std::string& xml_text, const std::string& origin) {
+  tinyxml2::XMLDocument document;
+  if (document.Parse(xml_text.c_str(), xml_text.size()) != tinyxml2::XML_SUCCESS) {
+    throw Error(origin + ": malformed XML: " + document.ErrorStr());
+  }
+  const Reader read(origin);
+  const XMLElement* root = document.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "fmiModelDescription") {
+    read.fail(root, "the root element is not <fmiModelDescription>");
+  }
+  ModelDescription md;
+  md.fmi_version = read.required(root, "fmiVersion");
+  if (md.fmi_version.rfind("2.", 0) != 0) {
+    read.fail(root, "fmiVersion=\"" + md.fmi_version + "\" is not supported; this master runs FMI 2.0");
+  }
+  md.model_name = read.required(root, "modelName");
+  md.guid = read.required(root, "guid");
+  md.description = read.text(root, "description");
+  md.author = read.text(root, "author");
+  md.version = read.text(root, "version");
+  md.generation_tool = read.text(root, "generationTool");
+  md.generation_date_and_time = read.text(root, "generationDateAndTime");
+  if (auto convention = read.attribute(root, "variableNamingConvention")) {
+    if (*convention != "flat" && *convention != "structured") {
+      read.fail(root, "variableNamingConvention=\"" + *convention + "\" is neither flat nor structured");
+    }
+    md.variable_naming_convention = *convention;
+  }
+  if (auto n = read.integer(root, "numberOfEventIndicators")) {
+    if (*n < 0) read.fail(root, "numberOfEventIndicators is negative");
+    md.number_of_event_indicators = static_cast<std::size_t>(*n);
+  }
+
+  md.has_model_exchange = root->FirstChildElement("ModelExchange") != nullptr;
+  if (const XMLElement* cs = root->FirstChildElement("CoSimulation")) {
+    CoSimulationCapabilities c;
+    c.model_identifier = read.required(cs, "modelIdentifier");
+    c.needs_execution_tool = read.boolean(cs, "needsExecutionTool");
+    c.can_handle_variable_communication_step_size =
+        read.boolean(cs, "canHandleVariableCommunicationStepSize");
+    c.can_interpolate_inputs = read.boolean(cs, "canInterpolateInputs");
+    c.max_output_derivative_order =
+        static_cast<int>(read.integer(cs, "maxOutputDerivativeOrder").value_or(0));
+    c.can_run_asynchronuously = read.boolean(cs, "canRunAsynchronuously");
+    c.can_be_instantiated_only_once_per_process =
+        read.boolean(cs, "canBeInstantiatedOnlyOncePerProcess");
+    c.can_not_use_memory_management_functions =
+        read.boolean(cs, "canNotUseMemoryManagementFunctions");
+    c.can_get_and_set_fmu_state = read.boolean(cs, "canGetAndSetFMUstate");
+    c.can_serialize_fmu_state = read.boolean(cs, "canSerializeFMUstate");
+    c.provides_directional_derivative = read.boolean(cs, "providesDirectionalDerivative");
+    md.co_simulation = c;
+  }
+
+  if (const XMLElement* units = root->FirstChildElement("UnitDefinitions")) {
+    for (auto* u = units->FirstChildElement("Unit"); u; u = u->NextSiblingElement("Unit")) {
+      UnitDefinition unit;
+      unit.name = read.required(u, "name");
+      for (auto* d = u->FirstChildElement("DisplayUnit"); d; d = d->NextSiblingElement("DisplayUnit")) {
+        unit.display_units.push_back(read.required(d, "name"));
+      }
+      md.unit_definitions.push_back(std::move(unit));
+    }
+  }
+  if (const XMLElement* types = root->FirstChildElement("TypeDefinitions")) {
+    for (auto* t = types->FirstChildElement("SimpleType"); t; t = t->NextSiblingElement("SimpleType")) {
+      SimpleType type;
+      type.name = read.required(t, "name");
+      const XMLElement* element = t->FirstChildElement();
+      if (element == nullptr) read.fail(t, "SimpleType \"" + type.name + "\" has no type element");
+      type.type = read.type_of(element);
+      type.unit = read.text(element, "unit");
+      type.display_unit = read.text(element, "displayUnit");
+      md.type_definitions.push_back(std::move(type));
+    }
+  }
+  if (const XMLElement* categories = root->FirstChildElement("LogCategories")) {
+    for (auto* c = categories->FirstChildElement("Category"); c; c = c->NextSiblingElement("Category")) {
+      md.log_categories.push_back(read.required(c, "name"));
+    }
+  }
+  if (const XMLElement* experiment = root->FirstChildElement("DefaultExperiment")) {
+    md.default_experiment.start_time = read.real(experiment, "startTime");
+    md.default_experiment.stop_time = read.real(experiment, "stopTime");
+    md.default_experiment.tolerance = read.real(experiment, "tolerance");
+    md.default_experiment.step_size = read.real(experiment, "stepSize");
+  }
+
+  const XMLElement* variables = root->FirstChildElement("ModelVariables");
+  if (variables == nullptr) read.fail(root, "there is no <ModelVariables> element");
+  for (auto* v = variables->FirstChildElement("ScalarVariable"); v;
+       v = v->NextSiblingElement("ScalarVariable")) {
+    md.variables.push_back(read.variable(v));
+  }
+
+  const XMLElement* structure = root->FirstChildElement("ModelStructure");
+  if (structure == nullptr) {
+    read.fail(root, "there is no <ModelStructure> element (FMI 2.0 requires one)");
+  }
+  md.model_structure.outputs = read.unknowns(structure, "Outputs");
+  md.model_structure.derivatives = read.unknowns(structure, "Derivatives");
+  md.model_structure.initial_unknowns = read.unknowns(structure, "InitialUnknowns");
+  return md;
+}
+
+ModelDescription read_model_description(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error("cannot read '" + file.string() + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_model_description(text.str(), file.filename().string());
+}
+
+}  // namespace lwr::master

@@ -1,0 +1,86 @@
+#include "master/observer.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+#include "master/error.hpp"
+
+namespace lwr::master {
+
+std::string format_csv_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+std::string quote_csv(const std::string& text) {
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"') quoted += "\"\"";
+    else quoted.push_back(c);
+  }
+  return quoted + "\"";
+}
+
+CsvObserver::CsvObserver(const std::filesystem::path& file, std::vector<ObservedVariable> variables)
+    : path_(file), variables_(std::move(variables)), row_(variables_.size()) {
+  for (std::size_t i = 0; i < variables_.size(); ++i) {
+    const auto& v = variables_[i];
+    if (v.type == ValueType::string) throw Error("String variables cannot be recorded: " + v.column);
+    Group* group = nullptr;
+    for (auto& g : groups_) {
+      if (g.slave == v.slave && g.type == v.type) group = &g;
+    }
+    if (group == nullptr) {
+      groups_.push_back({v.slave, v.type, {}, {}});
+      group = &groups_.back();
+    }
+    group->references.push_back(v.reference);
+    group->columns.push_back(i);
+  }
+  file_ = std::fopen(file.c_str(), "w");
+  if (file_ == nullptr) {
+    throw Error("cannot write the output file '" + file.string() + "': " + std::strerror(errno));
+  }
+  std::string header = "\"time\"";
+  for (const auto& v : variables_) header += "," + quote_csv(v.column);
+  write(header + "\n");
+}
+
+CsvObserver::~CsvObserver() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void CsvObserver::write(const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0) {
+    throw Error("cannot write the output file '" + path_.string() + "': " + std::strerror(errno));
+  }
+}
+
+void CsvObserver::record(double time) {
+  std::vector<int> integers;
+  std::vector<double> reals;
+  for (const auto& g : groups_) {
+    const std::size_t n = g.references.size();
+    if (g.type == ValueType::real) {
+      reals.resize(n);
+      g.slave->get_real(g.references.data(), n, reals.data());
+      for (std::size_t i = 0; i < n; ++i) row_[g.columns[i]] = reals[i];
+    } else {
+      integers.resize(n);
+      if (g.type == ValueType::integer) g.slave->get_integer(g.references.data(), n, integers.data());
+      else g.slave->get_boolean(g.references.data(), n, integers.data());
+      for (std::size_t i = 0; i < n; ++i) {
+        // fmi2Boolean may be any non-zero for true; the file says 1.
+        const int value = g.type == ValueType::boolean ? (integers[i] != 0) : integers[i];
+        row_[g.columns[i]] = value;
+      }
+    }
+  }
+  std::string line = format_csv_number(time);
+  for (double value : row_) line += "," + format_csv_number(value);
+  write(line + "\n");
+  ++rows_;
+}
+
+}  // namespace lwr::master

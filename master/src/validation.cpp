@@ -1,0 +1,262 @@
+#include "master/validation.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <tuple>
+
+namespace lwr::master {
+namespace {
+
+std::string where(const ScalarVariable& v) {
+  return "variable \"" + v.name + "\" (line " + std::to_string(v.line) + ")";
+}
+
+bool legal_combination(Causality c, Variability v, std::optional<Initial> i) {
+  using C = Causality;
+  using V = Variability;
+  using I = Initial;
+  // FMI 2.0 section 2.2.7: the combinations of causality, variability and initial allowed.
+  static const std::set<std::tuple<C, V, int>> legal = {
+      {C::parameter, V::fixed, int(I::exact)},
+      {C::parameter, V::tunable, int(I::exact)},
+      {C::calculated_parameter, V::fixed, int(I::calculated)},
+      {C::calculated_parameter, V::fixed, int(I::approx)},
+      {C::calculated_parameter, V::tunable, int(I::calculated)},
+      {C::calculated_parameter, V::tunable, int(I::approx)},
+      {C::input, V::discrete, int(I::exact)},
+      {C::input, V::continuous, int(I::exact)},
+      {C::output, V::constant, int(I::exact)},
+      {C::output, V::discrete, int(I::calculated)},
+      {C::output, V::discrete, int(I::exact)},
+      {C::output, V::discrete, int(I::approx)},
+      {C::output, V::continuous, int(I::calculated)},
+      {C::output, V::continuous, int(I::exact)},
+      {C::output, V::continuous, int(I::approx)},
+      {C::local, V::constant, int(I::exact)},
+      {C::local, V::fixed, int(I::calculated)},
+      {C::local, V::fixed, int(I::approx)},
+      {C::local, V::tunable, int(I::calculated)},
+      {C::local, V::tunable, int(I::approx)},
+      {C::local, V::discrete, int(I::calculated)},
+      {C::local, V::discrete, int(I::exact)},
+      {C::local, V::discrete, int(I::approx)},
+      {C::local, V::continuous, int(I::calculated)},
+      {C::local, V::continuous, int(I::exact)},
+      {C::local, V::continuous, int(I::approx)},
+      {C::independent, V::continuous, -1},
+  };
+  return legal.count({c, v, i ? int(*i) : -1}) != 0;
+}
+
+void check_unknowns(const ModelDescription& md, const std::vector<Unknown>& unknowns,
+                    const std::string& group, std::vector<std::string>& problems) {
+  const std::size_t n = md.variables.size();
+  for (const auto& u : unknowns) {
+    const std::string at = "ModelStructure/" + group + " (line " + std::to_string(u.line) + ")";
+    if (u.index < 1 || u.index > n) {
+      problems.push_back(at + ": index " + std::to_string(u.index) +
+                         " does not refer to a variable (there are " + std::to_string(n) + ")");
+    }
+    if (u.dependencies) {
+      for (std::size_t d : *u.dependencies) {
+        if (d < 1 || d > n) {
+          problems.push_back(at + ": dependency " + std::to_string(d) +
+                             " does not refer to a variable");
+        }
+      }
+    }
+    if (u.dependencies_kind && !u.dependencies) {
+      problems.push_back(at + ": dependenciesKind is given without dependencies");
+    } else if (u.dependencies_kind && u.dependencies &&
+               u.dependencies_kind->size() != u.dependencies->size()) {
+      problems.push_back(at + ": dependencies and dependenciesKind differ in length");
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> validate(const ModelDescription& md) {
+  std::vector<std::string> problems;
+  const std::size_t n = md.variables.size();
+
+  std::map<std::string, const ScalarVariable*> by_name;
+  for (const auto& v : md.variables) {
+    auto [it, inserted] = by_name.emplace(v.name, &v);
+    if (!inserted) {
+      problems.push_back("The " + where(v) + " has the same name as the one on line " +
+                         std::to_string(it->second->line) + ".");
+    }
+    if (v.name.empty()) problems.push_back("The " + where(v) + " has an empty name.");
+    if (md.variable_naming_convention == "flat" &&
+        v.name.find_first_of("\r\n\t") != std::string::npos) {
+      problems.push_back("The " + where(v) + " has a tab or line break in its name.");
+    }
+  }
+
+  std::map<std::string, const UnitDefinition*> units;
+  for (const auto& u : md.unit_definitions) {
+    if (!units.emplace(u.name, &u).second) {
+      problems.push_back("The unit \"" + u.name + "\" is defined twice.");
+    }
+  }
+  std::map<std::string, const SimpleType*> types;
+  for (const auto& t : md.type_definitions) {
+    if (!types.emplace(t.name, &t).second) {
+      problems.push_back("The type \"" + t.name + "\" is defined twice.");
+    }
+    if (!t.unit.empty() && units.count(t.unit) == 0) {
+      problems.push_back("The unit \"" + t.unit + "\" of the type \"" + t.name + "\" is not defined.");
+    }
+  }
+
+  for (const auto& v : md.variables) {
+    if (v.type != VariableType::real && v.variability == Variability::continuous) {
+      problems.push_back("The " + where(v) + " is of type " + to_string(v.type) +
+                         " and must not have variability=\"continuous\".");
+    }
+    const auto initial = effective_initial(v);
+    if (!legal_combination(v.causality, v.variability, initial)) {
+      std::string text = "The " + where(v) + " has the illegal combination causality=\"" +
+                         to_string(v.causality) + "\", variability=\"" +
+                         to_string(v.variability) + "\"";
+      if (initial) text += std::string(", initial=\"") + to_string(*initial) + "\"";
+      problems.push_back(text + ".");
+    }
+    const bool start_required =
+        (initial && (*initial == Initial::exact || *initial == Initial::approx)) ||
+        v.causality == Causality::input;
+    if (start_required && !v.start) {
+      problems.push_back("The " + where(v) + " has no start value.");
+    }
+    if (initial && *initial == Initial::calculated && v.start) {
+      problems.push_back("The " + where(v) + " has initial=\"calculated\" but a start value.");
+    }
+    if (v.causality == Causality::independent && v.start) {
+      problems.push_back("The " + where(v) + " is independent but has a start value.");
+    }
+    if (v.causality == Causality::independent && v.type != VariableType::real) {
+      problems.push_back("The independent " + where(v) + " is not a Real.");
+    }
+
+    std::string unit = v.unit;
+    if (!v.declared_type.empty()) {
+      auto t = types.find(v.declared_type);
+      if (t == types.end()) {
+        problems.push_back("The declared type \"" + v.declared_type + "\" of the " + where(v) +
+                           " is not defined.");
+      } else {
+        if (t->second->type != v.type) {
+          problems.push_back("The " + where(v) + " is a " + to_string(v.type) +
+                             " but its declared type \"" + v.declared_type + "\" is a " +
+                             to_string(t->second->type) + ".");
+        }
+        if (unit.empty()) unit = t->second->unit;
+      }
+    } else if (v.type == VariableType::enumeration) {
+      problems.push_back("The enumeration " + where(v) + " has no declaredType.");
+    }
+    if (!unit.empty()) {
+      auto u = units.find(unit);
+      if (u == units.end()) {
+        problems.push_back("The unit \"" + unit + "\" of the " + where(v) + " is not defined.");
+      } else if (!v.display_unit.empty()) {
+        const auto& display = u->second->display_units;
+        if (std::find(display.begin(), display.end(), v.display_unit) == display.end()) {
+          problems.push_back("The display unit \"" + v.display_unit + "\" of the " + where(v) +
+                             " is not defined for the unit \"" + unit + "\".");
+        }
+      }
+    } else if (!v.display_unit.empty()) {
+      problems.push_back("The " + where(v) + " has a display unit but no unit.");
+    }
+    if (v.derivative && (*v.derivative < 1 || *v.derivative > n)) {
+      problems.push_back("The " + where(v) + " is the derivative of index " +
+                         std::to_string(*v.derivative) + ", which is not a variable.");
+    }
+  }
+
+  const auto& ms = md.model_structure;
+  check_unknowns(md, ms.outputs, "Outputs", problems);
+  check_unknowns(md, ms.derivatives, "Derivatives", problems);
+  check_unknowns(md, ms.initial_unknowns, "InitialUnknowns", problems);
+
+  auto variable_at = [&](std::size_t index) -> const ScalarVariable* {
+    return (index >= 1 && index <= n) ? &md.variables[index - 1] : nullptr;
+  };
+
+  // Outputs: exactly one entry for each variable with causality="output", and nothing else.
+  std::set<std::size_t> listed_outputs;
+  for (const auto& u : ms.outputs) {
+    const ScalarVariable* v = variable_at(u.index);
+    if (v == nullptr) continue;
+    if (v->causality != Causality::output) {
+      problems.push_back("ModelStructure/Outputs (line " + std::to_string(u.line) + ") lists the " +
+                         where(*v) + ", which is not an output.");
+    }
+    if (!listed_outputs.insert(u.index).second) {
+      problems.push_back("ModelStructure/Outputs lists the " + where(*v) + " twice.");
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (md.variables[i].causality == Causality::output && listed_outputs.count(i + 1) == 0) {
+      problems.push_back("The output " + where(md.variables[i]) +
+                         " is missing from ModelStructure/Outputs.");
+    }
+  }
+
+  std::set<std::size_t> states;
+  for (const auto& u : ms.derivatives) {
+    const ScalarVariable* v = variable_at(u.index);
+    if (v == nullptr) continue;
+    if (!v->derivative) {
+      problems.push_back("ModelStructure/Derivatives (line " + std::to_string(u.line) +
+                         ") lists the " + where(*v) + ", which has no derivative attribute.");
+    } else {
+      states.insert(*v->derivative);
+    }
+  }
+
+  // InitialUnknowns: the outputs with initial approx or calculated, the calculated
+  // parameters, and the states and derivatives with initial approx or calculated.
+  std::set<std::size_t> expected;
+  auto calculated_or_approx = [](const ScalarVariable& v) {
+    const auto i = effective_initial(v);
+    return i && (*i == Initial::approx || *i == Initial::calculated);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& v = md.variables[i];
+    if (v.causality == Causality::output && calculated_or_approx(v)) expected.insert(i + 1);
+    if (v.causality == Causality::calculated_parameter) expected.insert(i + 1);
+  }
+  for (const auto& u : ms.derivatives) {
+    const ScalarVariable* d = variable_at(u.index);
+    if (d == nullptr || !d->derivative) continue;
+    if (calculated_or_approx(*d)) expected.insert(u.index);
+    if (const ScalarVariable* s = variable_at(*d->derivative); s && calculated_or_approx(*s)) {
+      expected.insert(*d->derivative);
+    }
+  }
+  std::set<std::size_t> actual;
+  for (const auto& u : ms.initial_unknowns) {
+    if (variable_at(u.index) != nullptr) actual.insert(u.index);
+  }
+  if (actual != expected) {
+    auto names = [&](const std::set<std::size_t>& indices) {
+      std::string text;
+      for (std::size_t i : indices) text += (text.empty() ? "" : ", ") + md.variables[i - 1].name;
+      return "{" + text + "}";
+    };
+    problems.push_back("ModelStructure/InitialUnknowns should list " + names(expected) +
+                       " but lists " + names(actual) + ".");
+  }
+
+  if (md.guid.empty()) problems.push_back("The guid is empty.");
+  if (md.co_simulation && md.co_simulation->model_identifier.empty()) {
+    problems.push_back("The CoSimulation modelIdentifier is empty.");
+  }
+  return problems;
+}
+
+}  // namespace lwr::master
