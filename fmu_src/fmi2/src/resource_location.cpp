@@ -1,0 +1,104 @@
+#include "lwr/fmu/resource_location.hpp"
+
+#include <cctype>
+#include <string_view>
+
+namespace lwr::fmu {
+
+namespace {
+
+bool equals_ignoring_case(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i]))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+ResourceLocation malformed(std::string reason) {
+  ResourceLocation location;
+  location.kind = ResourceLocation::Kind::malformed;
+  location.reason = std::move(reason);
+  return location;
+}
+
+ResourceLocation not_local(std::string reason) {
+  ResourceLocation location;
+  location.kind = ResourceLocation::Kind::not_local;
+  location.reason = std::move(reason);
+  return location;
+}
+
+}  // namespace
+
+ResourceLocation parse_resource_location(const char* uri) {
+  if (uri == nullptr) return not_local("no resource location given (null)");
+  const std::string_view text(uri);
+  if (text.empty()) return not_local("no resource location given (empty string)");
+
+  const auto colon = text.find(':');
+  if (colon == std::string_view::npos || !equals_ignoring_case(text.substr(0, colon), "file")) {
+    return not_local("\"" + std::string(text) + "\" is not a file: URI");
+  }
+
+  // After "file:", either an authority ("//host/...", host empty or localhost) or the
+  // absolute path itself ("file:/abs", the form Java and some importers write).
+  std::string_view rest = text.substr(colon + 1);
+  if (rest.substr(0, 2) == "//") {
+    rest.remove_prefix(2);
+    const auto slash = rest.find('/');
+    if (slash == std::string_view::npos) {
+      return malformed("\"" + std::string(text) + "\" has no path after the host");
+    }
+    const std::string_view host = rest.substr(0, slash);
+    if (!host.empty() && !equals_ignoring_case(host, "localhost")) {
+      return not_local("\"" + std::string(text) + "\" names another host (\"" +
+                       std::string(host) + "\")");
+    }
+    rest.remove_prefix(slash);
+  }
+  if (rest.empty() || rest.front() != '/') {
+    return malformed("\"" + std::string(text) + "\" does not hold an absolute path");
+  }
+
+  std::string path;
+  path.reserve(rest.size());
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    if (rest[i] != '%') {
+      path += rest[i];
+      continue;
+    }
+    const bool complete = i + 2 < rest.size();
+    const int high = complete ? hex_digit(rest[i + 1]) : -1;
+    const int low = complete ? hex_digit(rest[i + 2]) : -1;
+    if (high < 0 || low < 0) {
+      return malformed("\"" + std::string(text) + "\" has a bad percent escape at position " +
+                       std::to_string(colon + 1 + i));
+    }
+    const char decoded = static_cast<char>(high * 16 + low);
+    if (decoded == '\0') {
+      return malformed("\"" + std::string(text) + "\" encodes a NUL character");
+    }
+    path += decoded;
+    i += 2;
+  }
+
+  while (path.size() > 1 && path.back() == '/') path.pop_back();
+
+  ResourceLocation location;
+  location.kind = ResourceLocation::Kind::local_path;
+  location.path = std::move(path);
+  return location;
+}
+
+}  // namespace lwr::fmu
