@@ -131,7 +131,7 @@ SerialChain SerialChain::from_description(const RobotDescription& d) {
     const Pose H_parent_jointparent = X_parentbody_parentlink * link_in_primary.at(joint->parent);
     Pose placement = H_parent_jointparent * joint->origin;
     placement.R = placement.R * A;
-    j.placement = placement;
+    j.set_placement(placement);
 
     members.clear();
     const JointDescription* next = fold(tree, body_name, Pose::Identity(), members, body_name);
@@ -161,7 +161,7 @@ SerialChain SerialChain::from_description(const RobotDescription& d) {
     if (!(I_L.mass > 0.0))
       throw DescriptionError(d.source + ": <link name=\"" + body_name + "\">: missing or non-positive mass (moved by joint '" +
                              joint->name + "', a moving body needs an <inertial> with a positive <mass>)");
-    link.inertia = I_L.expressed_in(link.X_body_link);
+    link.set_inertia(I_L.expressed_in(link.X_body_link));
     link.X_body_com = link.X_body_link * Pose{com_axes, I_L.com()};
 
     chain.joints.push_back(j);

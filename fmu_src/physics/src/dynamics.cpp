@@ -25,7 +25,9 @@ Workspace::Workspace(const SerialChain& chain)
       articulated(chain.dof()),
       U(chain.dof()),
       D(chain.dof()),
-      u(chain.dof()) {}
+      u(chain.dof()),
+      cos_q(chain.dof()),
+      sin_q(chain.dof()) {}
 
 LWR_FLATTEN void forward_kinematics(const SerialChain& chain, Workspace& ws, ConstVectorRef q, ConstVectorRef qd) {
   const int n = chain.dof();
@@ -95,12 +97,13 @@ void gravity_torques(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
 LWR_FLATTEN void crba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, Eigen::Ref<MatrixX> M) {
   const int n = chain.dof();
   for (int i = 0; i < n; ++i) {
-    ws.X_parent_body[i] = chain.joints[i].relative_pose(q[i]);
-    ws.articulated[i] = ArticulatedInertia::from(chain.links[i].inertia);
+    ws.X_parent_body[i] = chain.joints[i].relative_pose(q[i], ws.cos_q[i], ws.sin_q[i]);
+    ws.articulated[i] = chain.links[i].inertia_6x6;
   }
   // Composite inertias: each body plus everything beyond it, in its own frame.
   for (int i = n - 1; i > 0; --i) {
-    const ArticulatedInertia Ic = transform_to_parent(ws.X_parent_body[i], ws.articulated[i]);
+    const ArticulatedInertia Ic =
+        chain.joints[i].transmit_inertia(ws.X_parent_body[i], ws.cos_q[i], ws.sin_q[i], ws.articulated[i]);
     ws.articulated[i - 1].A += Ic.A;
     ws.articulated[i - 1].B += Ic.B;
     ws.articulated[i - 1].C += Ic.C;
@@ -124,7 +127,7 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
   for (int i = 0; i < n; ++i) {
     const Joint& joint = chain.joints[i];
     const Link& link = chain.links[i];
-    const Pose X = joint.relative_pose(q[i]);
+    const Pose X = joint.relative_pose(q[i], ws.cos_q[i], ws.sin_q[i]);
     ws.X_parent_body[i] = X;
     const Twist T_rel = joint.relative_twist(qd[i]);
     const Twist T = i == 0 ? T_rel : adjoint_inverse(X, ws.twist[i - 1]) + T_rel;
@@ -132,14 +135,22 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
     ws.bias_acceleration[i] = ad(T, T_rel);
     ws.force[i] = ad_dual(T, link.momentum(T));
     if (f_ext) ws.force[i] -= link.external_wrench(f_ext[i]);
-    ws.articulated[i] = ArticulatedInertia::from(link.inertia);
+    ws.articulated[i] = link.inertia_6x6;
   }
   // Pass 2, inward: articulated inertias and bias wrenches, each joint's free direction
   // projected out before the body is seen through the joint by its parent.
   for (int i = n - 1; i >= 0; --i) {
     const Joint& joint = chain.joints[i];
-    ArticulatedInertia& IA = ws.articulated[i];
-    const Wrench U = IA * joint.relative_twist(1.0);
+    const ArticulatedInertia& IA = ws.articulated[i];
+    // U = IA S and D = S^T IA S: with S = e_z, a column and a diagonal entry of IA.
+    Wrench U;
+    if (joint.type == Joint::Type::Revolute) {
+      U.moment = IA.A.col(2);
+      U.force = IA.B.row(2).transpose();
+    } else {
+      U.moment = IA.B.col(2);
+      U.force = IA.C.col(2);
+    }
     const double D = joint.torque(U);
     const double u = tau[i] - joint.torque(ws.force[i]);
     ws.U[i] = U;
@@ -147,14 +158,19 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
     ws.u[i] = u;
     if (i == 0) break;
     const double inv_D = 1.0 / D;
-    ArticulatedInertia Ia = IA;
-    // Ia = IA - U U^T / D, blockwise.
-    Ia.A.noalias() -= (U.moment * inv_D) * U.moment.transpose();
-    Ia.B.noalias() -= (U.moment * inv_D) * U.force.transpose();
-    Ia.C.noalias() -= (U.force * inv_D) * U.force.transpose();
+    // Ia = IA - U U^T / D, blockwise, symmetric blocks by their upper triangle.
+    ArticulatedInertia Ia;
+    const Vec3 Um = U.moment * inv_D, Uf = U.force * inv_D;
+    for (int r = 0; r < 3; ++r)
+      for (int c = r; c < 3; ++c) {
+        Ia.A(r, c) = Ia.A(c, r) = IA.A(r, c) - Um[r] * U.moment[c];
+        Ia.C(r, c) = Ia.C(c, r) = IA.C(r, c) - Uf[r] * U.force[c];
+      }
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) Ia.B(r, c) = IA.B(r, c) - Um[r] * U.force[c];
     const Wrench pa = ws.force[i] + Ia * ws.bias_acceleration[i] + U * (u * inv_D);
     const Pose& X = ws.X_parent_body[i];
-    const ArticulatedInertia Ip = transform_to_parent(X, Ia);
+    const ArticulatedInertia Ip = joint.transmit_inertia(X, ws.cos_q[i], ws.sin_q[i], Ia);
     ArticulatedInertia& parent = ws.articulated[i - 1];
     parent.A += Ip.A;
     parent.B += Ip.B;

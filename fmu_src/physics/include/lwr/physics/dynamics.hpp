@@ -36,6 +36,7 @@ struct Workspace {
   std::vector<Wrench> U;
   std::vector<double> D;
   std::vector<double> u;
+  std::vector<double> cos_q, sin_q;
 };
 
 /// Pose of frame B_i in W and twist of each body in B_i, from q and qd.

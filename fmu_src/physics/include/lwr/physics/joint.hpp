@@ -78,28 +78,81 @@ class Joint {
 
   std::string name;
   Type type = Type::Revolute;
-  /// H_{B_parent, B_child} at q = 0: where the joint sits on its parent body.
+  /// H_{B_parent, B_child} at q = 0: where the joint sits on its parent body (set_placement()).
   Pose placement;
+  bool placement_is_permutation = false;
+  int placement_perm[3] = {0, 1, 2};
+  double placement_sign[3] = {1.0, 1.0, 1.0};
   JointFriction friction;
   JointLimitWall limit;
   double effort_limit = 0.0;     ///< from the URDF, informative [N.m]
   double velocity_limit = 0.0;   ///< from the URDF, informative [rad/s]
 
+  /// Sets the placement and notes whether its rotation is a signed permutation (axes
+  /// aligned, as in most arms), which lets transmit_inertia() skip the constant rotation.
+  void set_placement(const Pose& H) {
+    placement = H;
+    placement_is_permutation = true;
+    for (int i = 0; i < 3; ++i) {
+      int nonzero = 0;
+      for (int j = 0; j < 3; ++j) {
+        const double v = H.R(i, j);
+        if (std::abs(std::abs(v) - 1.0) < 1e-15) {
+          placement_perm[i] = j;
+          placement_sign[i] = v > 0 ? 1.0 : -1.0;
+          ++nonzero;
+        } else if (std::abs(v) > 1e-15) {
+          nonzero = 2;
+        }
+      }
+      if (nonzero != 1) placement_is_permutation = false;
+    }
+    if (placement_is_permutation) {
+      // Snap to the exact permutation, so both code paths use the same rotation.
+      placement.R.setZero();
+      for (int i = 0; i < 3; ++i) placement.R(i, placement_perm[i]) = placement_sign[i];
+    }
+  }
+
   /// H_{B_parent, B_child}(q) = placement * Rz(q)  (or * Tz(q) for a prismatic joint).
-  LWR_INLINE Pose relative_pose(double q) const {
+  /// Also returns cos q and sin q (1 and 0 for a prismatic joint) for transmit_inertia().
+  LWR_INLINE Pose relative_pose(double q, double& c, double& s) const {
     Pose H;
     if (type == Type::Revolute) {
-      const double c = std::cos(q), s = std::sin(q);
+      c = std::cos(q);
+      s = std::sin(q);
       // placement.R * Rz(q): only the first two columns change.
       H.R.col(0) = c * placement.R.col(0) + s * placement.R.col(1);
       H.R.col(1) = -s * placement.R.col(0) + c * placement.R.col(1);
       H.R.col(2) = placement.R.col(2);
       H.p = placement.p;
     } else {
+      c = 1.0;
+      s = 0.0;
       H.R = placement.R;
       H.p = placement.p + placement.R.col(2) * q;
     }
     return H;
+  }
+  LWR_INLINE Pose relative_pose(double q) const {
+    double c, s;
+    return relative_pose(q, c, s);
+  }
+
+  /// The articulated inertia of the child, about its origin in B_child, as seen by the parent
+  /// through this joint: Ad^-T I Ad^-1 with Ad = Ad_{H_{B_parent, B_child}(q)}. X is
+  /// relative_pose(q, c, s). With an axis-aligned placement the rotation costs only Rz(q).
+  LWR_INLINE ArticulatedInertia transmit_inertia(const Pose& X, double c, double s, const ArticulatedInertia& I) const {
+    if (!placement_is_permutation) return transform_to_parent(X, I);
+    const int* perm = placement_perm;
+    const double* sign = placement_sign;
+    if (type == Type::Revolute) {
+      return detail::shift(X.p, detail::permute(perm, sign, detail::rotate_about_z(c, s, I.A)),
+                           detail::permute(perm, sign, detail::rotate_about_z(c, s, I.B)),
+                           detail::permute(perm, sign, detail::rotate_about_z(c, s, I.C)));
+    }
+    return detail::shift(X.p, detail::permute(perm, sign, I.A), detail::permute(perm, sign, I.B),
+                         detail::permute(perm, sign, I.C));
   }
 
   /// The joint's transformer from rate to twist: T_rel = S qd, in the child body frame.

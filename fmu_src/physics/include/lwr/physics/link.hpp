@@ -23,9 +23,15 @@ class Link {
   std::string name;               ///< the URDF link moved by this body's joint
   std::vector<std::string> folded;  ///< URDF links fixed to it and folded into it
   RigidBodyInertia inertia;       ///< about B's origin, in B (all folded links included)
+  ArticulatedInertia inertia_6x6; ///< the same as a 6x6 operator (set with set_inertia())
   Pose X_body_com;                ///< H_BC
   Pose X_body_link;               ///< H_BL
   std::vector<CollisionShape> collisions;  ///< shapes posed in the link frame L
+
+  void set_inertia(const RigidBodyInertia& I) {
+    inertia = I;
+    inertia_6x6 = ArticulatedInertia::from(I);
+  }
 
   /// Momentum port: the wrench M T of the link moving with twist T (in B).
   LWR_INLINE Wrench momentum(const Twist& T_B) const { return inertia * T_B; }

@@ -187,22 +187,89 @@ struct ArticulatedInertia {
   }
 };
 
-/// Congruence transform of an articulated inertia from child frame B into frame A:
-/// returns Ad_{H_AB}^-T I_B Ad_{H_AB}^-1 (the inertia as seen through the joint's transformer).
-LWR_INLINE ArticulatedInertia transform_to_parent(const Pose& H_AB, const ArticulatedInertia& I_B) {
-  const Mat3& R = H_AB.R;
-  // Rotate the blocks into A's axes, then shift the reference point from B's origin to A's.
-  const Mat3 A = R * I_B.A * R.transpose();
-  const Mat3 B = R * I_B.B * R.transpose();
-  const Mat3 C = R * I_B.C * R.transpose();
-  const Mat3 P = skew(H_AB.p);
-  const Mat3 BP = B * P;
-  const Mat3 CP = C * P;
+namespace detail {
+/// R S R^T for a symmetric S, computing the upper triangle only (45 multiplications).
+LWR_INLINE Mat3 rotate_symmetric(const Mat3& R, const Mat3& S) {
+  Mat3 RS;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) RS(i, j) = R(i, 0) * S(0, j) + R(i, 1) * S(1, j) + R(i, 2) * S(2, j);
+  Mat3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) out(i, j) = out(j, i) = RS(i, 0) * R(j, 0) + RS(i, 1) * R(j, 1) + RS(i, 2) * R(j, 2);
+  return out;
+}
+/// R M R^T for a general M.
+LWR_INLINE Mat3 rotate_general(const Mat3& R, const Mat3& M) {
+  Mat3 RM;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) RM(i, j) = R(i, 0) * M(0, j) + R(i, 1) * M(1, j) + R(i, 2) * M(2, j);
+  Mat3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out(i, j) = RM(i, 0) * R(j, 0) + RM(i, 1) * R(j, 1) + RM(i, 2) * R(j, 2);
+  return out;
+}
+/// M [p]x, column by column: column j of M [p]x is M (p x e_j) (18 multiplications).
+LWR_INLINE Mat3 times_skew(const Mat3& M, const Vec3& p) {
+  Mat3 out;
+  out.col(0) = p.z() * M.col(1) - p.y() * M.col(2);
+  out.col(1) = p.x() * M.col(2) - p.z() * M.col(0);
+  out.col(2) = p.y() * M.col(0) - p.x() * M.col(1);
+  return out;
+}
+}  // namespace detail
+
+namespace detail {
+/// Rz(theta) M Rz(theta)^T with c = cos(theta), s = sin(theta): only rows and columns 0 and 1 mix.
+LWR_INLINE Mat3 rotate_about_z(double c, double s, const Mat3& M) {
+  Mat3 T;
+  T.row(0) = c * M.row(0) - s * M.row(1);
+  T.row(1) = s * M.row(0) + c * M.row(1);
+  T.row(2) = M.row(2);
+  Mat3 out;
+  out.col(0) = c * T.col(0) - s * T.col(1);
+  out.col(1) = s * T.col(0) + c * T.col(1);
+  out.col(2) = T.col(2);
+  return out;
+}
+/// Q M Q^T for a signed permutation Q (Q(i, perm[i]) = sign[i]): no arithmetic but signs.
+LWR_INLINE Mat3 permute(const int* perm, const double* sign, const Mat3& M) {
+  Mat3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out(i, j) = sign[i] * sign[j] * M(perm[i], perm[j]);
+  return out;
+}
+/// Shift of the reference point of a (rotated) articulated inertia by p, the position of the
+/// old origin in the new frame: with P = [p]x,
+///   A' = A - B P - (B P)^T - P C P,  B' = B + P C = B - (C P)^T,  C' = C.
+LWR_INLINE ArticulatedInertia shift(const Vec3& p, const Mat3& A, const Mat3& B, const Mat3& C) {
+  const Mat3 BP = times_skew(B, p);
+  const Mat3 CP = times_skew(C, p);
+  // P (C P), upper triangle: row i of P M is (p x) applied to the rows of M.
+  Mat3 PCP;
+  PCP(0, 0) = p.y() * CP(2, 0) - p.z() * CP(1, 0);
+  PCP(0, 1) = p.y() * CP(2, 1) - p.z() * CP(1, 1);
+  PCP(0, 2) = p.y() * CP(2, 2) - p.z() * CP(1, 2);
+  PCP(1, 1) = p.z() * CP(0, 1) - p.x() * CP(2, 1);
+  PCP(1, 2) = p.z() * CP(0, 2) - p.x() * CP(2, 2);
+  PCP(2, 2) = p.x() * CP(1, 2) - p.y() * CP(0, 2);
   ArticulatedInertia out;
-  out.A = A - BP - BP.transpose() - P * CP;
-  out.B = B + P * C;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) out.A(i, j) = out.A(j, i) = A(i, j) - BP(i, j) - BP(j, i) - PCP(i, j);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out.B(i, j) = B(i, j) - CP(j, i);
   out.C = C;
   return out;
+}
+}  // namespace detail
+
+/// Congruence transform of an articulated inertia from child frame B into frame A:
+/// returns Ad_{H_AB}^-T I_B Ad_{H_AB}^-1 (the inertia as seen through the joint's transformer).
+/// Written out by hand: it is the inner loop of aba() and crba(), and exploiting the symmetry
+/// of A and C and the skew structure of the shift halves its cost against plain 3x3 products.
+LWR_INLINE ArticulatedInertia transform_to_parent(const Pose& H_AB, const ArticulatedInertia& I_B) {
+  const Mat3& R = H_AB.R;
+  return detail::shift(H_AB.p, detail::rotate_symmetric(R, I_B.A), detail::rotate_general(R, I_B.B),
+                       detail::rotate_symmetric(R, I_B.C));
 }
 
 /// Rotation about a unit axis by an angle [rad] (Rodrigues).
