@@ -13,3 +13,32 @@ add_executable(master_tests
 )
 target_link_libraries(master_tests PRIVATE lwr_master libzip::zip GTest::gtest_main)
 gtest_discover_tests(master_tests)
+
+# The loader and CLI tests run lwr-cosim on the project's MassSpringDamper FMU and on broken
+# copies of it. LWR_MASTER_TEST_FMU points them at another FMU when that one is not built here.
+set(LWR_MASTER_TEST_FMU "" CACHE FILEPATH "FMU for the master's loader tests if MassSpringDamper is not built")
+if(TARGET MassSpringDamper_fmu)
+  set(master_test_fmu ${CMAKE_BINARY_DIR}/fmus/MassSpringDamper.fmu)
+elseif(LWR_MASTER_TEST_FMU)
+  set(master_test_fmu ${LWR_MASTER_TEST_FMU})
+endif()
+
+if(master_test_fmu)
+  add_library(master_partial_fmu MODULE fixtures/partial_fmu.c)
+  target_include_directories(master_partial_fmu PRIVATE ${PROJECT_SOURCE_DIR}/fmu_src/fmi2/include)
+  set_target_properties(master_partial_fmu PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden)
+
+  add_executable(master_loader_tests test_loader.cpp)
+  target_link_libraries(master_loader_tests PRIVATE lwr_master libzip::zip GTest::gtest_main)
+  target_compile_definitions(master_loader_tests PRIVATE
+    LWR_TEST_FMU="${master_test_fmu}"
+    LWR_COSIM_EXE="$<TARGET_FILE:lwr-cosim>"
+    LWR_PARTIAL_FMU="$<TARGET_FILE:master_partial_fmu>")
+  add_dependencies(master_loader_tests lwr-cosim master_partial_fmu)
+  if(TARGET MassSpringDamper_fmu)
+    add_dependencies(master_loader_tests MassSpringDamper_fmu)
+  endif()
+  gtest_discover_tests(master_loader_tests)
+else()
+  message(STATUS "tests/master: no MassSpringDamper_fmu target; the loader tests are not built")
+endif()
