@@ -34,6 +34,11 @@ double TimeGrid::time(std::size_t n) const {
   return start_ + static_cast<double>(n) * step_;
 }
 
+double TimeGrid::step_length(std::size_t n) const {
+  if (!uniform_ && n + 1 == steps_) return stop_ - time(n);
+  return step_;
+}
+
 namespace {
 
 std::string at_time(double t) {
@@ -61,12 +66,13 @@ class Stepper {
 
   std::size_t rejected() const { return rejected_; }
 
-  /// Covers the part of [begin, end] that starts at the dyadic fraction `offset` and is
-  /// `fraction` long. Returns the slave that asked to end the simulation, if one did.
-  std::optional<std::size_t> step(double begin, double end, double offset, double fraction,
+  /// Covers the part of the step from `begin` by `length` that starts at the dyadic fraction
+  /// `offset` of it and is `fraction` of it long. Returns the slave that asked to end the
+  /// simulation, if one did.
+  std::optional<std::size_t> step(double begin, double length, double offset, double fraction,
                                   int depth) {
-    const double time = begin + offset * (end - begin);
-    const double size = fraction * (end - begin);
+    const double time = begin + offset * length;
+    const double size = fraction * length;
     const bool can_roll_back = why_not_.empty();
     if (can_roll_back) algorithm_.save_state();
     hooks_.apply_inputs(time);
@@ -82,8 +88,8 @@ class Stepper {
     }
     ++rejected_;
     algorithm_.restore_state();
-    if (auto who = step(begin, end, offset, fraction / 2, depth + 1)) return who;
-    return step(begin, end, offset + fraction / 2, fraction / 2, depth + 1);
+    if (auto who = step(begin, length, offset, fraction / 2, depth + 1)) return who;
+    return step(begin, length, offset + fraction / 2, fraction / 2, depth + 1);
   }
 
  private:
@@ -129,7 +135,10 @@ ExecutionResult execute(Algorithm& algorithm, const ExecutionSettings& settings,
         result.message = "interrupted at t=" + at_time(grid.time(n)) + " s";
         break;
       }
-      if (auto who = stepper.step(grid.time(n), grid.time(n + 1), 0.0, 1.0, 0)) {
+      // Every step passes h itself, not t_{n+1} - t_n, which differs from h by rounding and
+      // would make a fixed-step FMU see a varying step; only a shorter last step differs.
+      const double length = grid.step_length(n);
+      if (auto who = stepper.step(grid.time(n), length, 0.0, 1.0, 0)) {
         Slave& slave = *algorithm.slaves()[*who];
         const auto reached = slave.last_successful_time();
         result.message = "instance \"" + slave.instance_name() +

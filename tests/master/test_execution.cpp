@@ -56,6 +56,8 @@ TEST(TimeGrid, EndsWithAShorterStepWhenTheStepDoesNotDivideTheInterval) {
   ASSERT_EQ(grid.steps(), 4u);
   EXPECT_EQ(grid.time(3), 3 * 0.3);
   EXPECT_EQ(grid.time(4), 1.0);
+  EXPECT_EQ(grid.step_length(0), 0.3);
+  EXPECT_EQ(grid.step_length(3), 1.0 - 3 * 0.3);
 }
 
 TEST(TimeGrid, RefusesNonPositiveStepsAndBackwardIntervals) {
@@ -83,6 +85,8 @@ TEST(Execution, StepsAtExactGridTimesAndRecordsEachPoint) {
   ASSERT_EQ(slave.step_times.size(), 100u);
   for (std::size_t n = 0; n < 100; ++n) {
     EXPECT_EQ(slave.step_times[n], 1.0 + static_cast<double>(n) * 0.01) << n;
+    // h itself, not t_{n+1} - t_n, which differs from it in the last bits
+    EXPECT_EQ(slave.step_sizes[n], 0.01) << n;
   }
   ASSERT_EQ(recorder.times.size(), 101u);
   EXPECT_EQ(recorder.times.front(), 1.0);

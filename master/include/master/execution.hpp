@@ -1,7 +1,7 @@
 #pragma once
 // The time loop. Communication point n is t_n = t0 + n h, computed from the integer n every
-// time (never by adding h), the last one being exactly the stop time; when h does not divide
-// the interval the last step is shorter.
+// time (never by adding h), the last one being exactly the stop time; every step is passed h
+// itself as its size, except a shorter last step when h does not divide the interval.
 //
 // When a slave discards a step (fmi2Discard) and every slave can save its state and vary its
 // step size, all slaves go back to the start of the step and cover it in two halves, each of
@@ -61,6 +61,9 @@ class TimeGrid {
   double time(std::size_t n) const;
   /// whether every step has the same length h
   bool uniform() const { return uniform_; }
+  /// the communicationStepSize of step n [s]: h, or what is left to the stop time in the
+  /// shorter last step
+  double step_length(std::size_t n) const;
 
  private:
   double start_;
