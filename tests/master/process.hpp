@@ -26,10 +26,11 @@ inline std::string slurp(const std::filesystem::path& path) {
   return text.str();
 }
 
-inline ProcessResult run_program(const std::string& program, const std::vector<std::string>& args,
-                                 const std::filesystem::path& tmpdir,
-                                 const std::filesystem::path& capture_dir,
-                                 const std::filesystem::path& working_dir) {
+/// Starts the program; its stdout and stderr go to files in `capture_dir`.
+inline pid_t start_program(const std::string& program, const std::vector<std::string>& args,
+                           const std::filesystem::path& tmpdir,
+                           const std::filesystem::path& capture_dir,
+                           const std::filesystem::path& working_dir) {
   const auto out_file = capture_dir / "stdout.txt";
   const auto err_file = capture_dir / "stderr.txt";
   const pid_t pid = fork();
@@ -47,13 +48,25 @@ inline ProcessResult run_program(const std::string& program, const std::vector<s
     execv(program.c_str(), argv.data());
     _exit(127);
   }
+  return pid;
+}
+
+/// Waits for a started program and collects what it wrote.
+inline ProcessResult wait_program(pid_t pid, const std::filesystem::path& capture_dir) {
   ProcessResult result;
   int status = 0;
   waitpid(pid, &status, 0);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  result.out = slurp(out_file);
-  result.err = slurp(err_file);
+  result.out = slurp(capture_dir / "stdout.txt");
+  result.err = slurp(capture_dir / "stderr.txt");
   return result;
+}
+
+inline ProcessResult run_program(const std::string& program, const std::vector<std::string>& args,
+                                 const std::filesystem::path& tmpdir,
+                                 const std::filesystem::path& capture_dir,
+                                 const std::filesystem::path& working_dir) {
+  return wait_program(start_program(program, args, tmpdir, capture_dir, working_dir), capture_dir);
 }
 
 }  // namespace lwr::master::testing

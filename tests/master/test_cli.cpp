@@ -2,6 +2,7 @@
 // the FMU through the C API gives, and run of an .ssd gives each component the trajectory it
 // has alone with the same parameters, while refusing connections that do not fit.
 #include <dlfcn.h>
+#include <signal.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -281,6 +282,35 @@ TEST_F(CliTest, AppliesAnInputFileInterpolatedLinearly) {
   EXPECT_EQ(flat.at("x"), constant.at("x"));
   EXPECT_NE(ramp.at("x"), constant.at("x"));
   EXPECT_GT(constant.at("x").back(), 0.0);
+}
+
+TEST_F(CliTest, StopsCleanlyOnSigintKeepingTheRowsAndRemovingTheTemporaryFiles) {
+  // A run far longer than the test: it is stopped once it has written some rows.
+  const auto tmpdir = scratch_->path() / "tmp";
+  std::filesystem::create_directory(tmpdir);
+  const pid_t pid = testing::start_program(
+      LWR_COSIM_EXE,
+      {"run-single", fmu_.string(), "--stop-time", "1e6", "--step-size", "0.001", "--output-file",
+       "long.csv"},
+      tmpdir, capture_, scratch_->path());
+  const auto csv = scratch_->path() / "long.csv";
+  // Wait (bounded, 30 s) for rows to appear; this is no timing measurement.
+  for (int i = 0; i < 3000; ++i) {
+    if (std::filesystem::exists(csv) && std::filesystem::file_size(csv) > 10000) break;
+    usleep(10000);
+  }
+  ASSERT_GT(std::filesystem::file_size(csv), 10000u) << "the run wrote no rows";
+  kill(pid, SIGINT);
+  const auto result = testing::wait_program(pid, capture_);
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_NE(result.err.find("interrupted at t="), std::string::npos) << result.err;
+  EXPECT_TRUE(std::filesystem::is_empty(tmpdir)) << "the unpacked FMU was left behind";
+  // Every row that was written is whole: the file ends with a complete line.
+  const std::string text = testing::slurp(csv);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  const Columns rows = read_result(csv);
+  EXPECT_GT(rows.at("time").size(), 10u);
 }
 
 }  // namespace
