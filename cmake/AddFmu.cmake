@@ -25,7 +25,9 @@
 # binary with the glue's fmi2* functions, and into the generator with its main().
 include_guard(GLOBAL)
 
-set(LWR_FMI2_EXPORTS_MAP "${CMAKE_CURRENT_LIST_DIR}/fmi2_exports.map")
+# A cache entry, not a plain variable: include_guard(GLOBAL) means the second directory that
+# includes this file does not run this line again.
+set(LWR_FMI2_EXPORTS_MAP "${CMAKE_CURRENT_LIST_DIR}/fmi2_exports.map" CACHE INTERNAL "")
 include(${CMAKE_CURRENT_LIST_DIR}/LwrSundials.cmake)
 
 function(add_fmu)

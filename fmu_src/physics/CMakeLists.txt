@@ -5,7 +5,8 @@ add_library(lwr_physics STATIC
   src/dynamics.cpp
 )
 target_include_directories(lwr_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(lwr_physics PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2)
+find_package(pugixml REQUIRED)
+target_link_libraries(lwr_physics PUBLIC Eigen3::Eigen PRIVATE pugixml::static)
 # The inlining limits: GCC otherwise leaves Eigen's 3x3 kernels out of line inside the long
 # recursive loops of aba() and rnea(), which cost 25-30 % of their time (measured with
 # callgrind and tests/bench/bench_dynamics). -O3 saves another 18 % of aba's instructions.

@@ -163,3 +163,23 @@ TEST(UrdfReader, DuplicateLink) {
 
 }  // namespace
 }  // namespace lwr::physics::testing
+
+namespace lwr::physics::testing {
+namespace {
+TEST(UrdfReader, MessagesGiveTheLine) {
+  try {
+    parse_urdf("<robot name=\"r\">\n<link name=\"base\"/>\n<link name=\"l\"><inertial><mass value=\"-1\"/></inertial></link></robot>",
+               "lines.urdf");
+    FAIL();
+  } catch (const DescriptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("lines.urdf:3: <mass"), std::string::npos) << e.what();
+  }
+  try {
+    parse_urdf("<robot name=\"r\">\n\n<link name=\"base\">\n</robot>", "broken.urdf");
+    FAIL();
+  } catch (const DescriptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.urdf:4: malformed XML"), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+}  // namespace lwr::physics::testing

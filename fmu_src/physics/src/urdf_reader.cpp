@@ -1,9 +1,14 @@
-// URDF reader (tinyxml2). It reads what a serial chain needs and checks each number as it
-// reads it, so that a bad file fails here with its element named rather than later as a NaN.
-#include <tinyxml2.h>
+// URDF reader. It reads what a serial chain needs and checks each number as it reads it, so
+// that a bad file fails here with its element named rather than later as a NaN.
+//
+// XML parsing is pugixml's, linked statically: this reader runs inside the FMUs, whose
+// binaries may depend on nothing beyond libc, libm and libstdc++, and Debian ships tinyxml2
+// only as a shared library (the master, a program, uses tinyxml2).
+#include <pugixml.hpp>
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -16,26 +21,53 @@
 namespace lwr::physics {
 namespace {
 
+/// An XML element with the few queries the reader makes, and its line for messages.
+class Element {
+ public:
+  Element() = default;
+  Element(pugi::xml_node node, const std::vector<std::size_t>* line_starts) : node_(node), lines_(line_starts) {}
+
+  explicit operator bool() const { return node_.type() == pugi::node_element; }
+  const char* Name() const { return node_.name(); }
+  /// The attribute's text, or null when it is absent.
+  const char* Attribute(const char* name) const {
+    const pugi::xml_attribute a = node_.attribute(name);
+    return a ? a.value() : nullptr;
+  }
+  Element FirstChildElement(const char* name) const { return {node_.child(name), lines_}; }
+  Element NextSiblingElement(const char* name) const { return {node_.next_sibling(name), lines_}; }
+  /// 1-based line of the element's start in the source text.
+  int GetLineNum() const {
+    if (!lines_) return 0;
+    const auto offset = static_cast<std::size_t>(node_.offset_debug());
+    return static_cast<int>(std::upper_bound(lines_->begin(), lines_->end(), offset) - lines_->begin());
+  }
+
+ private:
+  pugi::xml_node node_;
+  const std::vector<std::size_t>* lines_ = nullptr;
+};
+
 class Reader {
  public:
   explicit Reader(std::string source) : source_(std::move(source)) {}
 
-  [[noreturn]] void fail(const tinyxml2::XMLElement* where, const std::string& problem) const {
+  [[noreturn]] void fail(Element where, const std::string& problem) const {
     std::ostringstream msg;
     msg << source_;
-    if (where) msg << ":" << where->GetLineNum() << ": <" << where->Name() << describe(where) << ">";
+    if (where) msg << ":" << where.GetLineNum() << ": <" << where.Name() << describe(where) << ">";
     msg << ": " << problem;
     throw DescriptionError(msg.str());
   }
 
-  static std::string describe(const tinyxml2::XMLElement* e) {
-    const char* name = e->Attribute("name");
+  static std::string describe(Element e) {
+    const char* name = e.Attribute("name");
     return name ? std::string(" name=\"") + name + "\"" : std::string();
   }
 
   /// One finite number from an attribute.
-  double number(const tinyxml2::XMLElement* e, const char* attr, std::optional<double> fallback) const {
-    const char* text = e->Attribute(attr);
+  double number(Element e, const char* attr, std::optional<double> fallback) const {
+    const char* text = e.Attribute(attr);
     if (!text) {
       if (fallback) return *fallback;
       fail(e, std::string("missing attribute '") + attr + "'");
@@ -46,15 +78,15 @@ class Reader {
   }
 
   /// Three finite numbers from an attribute such as xyz="0 0 1".
-  Vec3 vector3(const tinyxml2::XMLElement* e, const char* attr, const Vec3& fallback) const {
-    const char* text = e->Attribute(attr);
+  Vec3 vector3(Element e, const char* attr, const Vec3& fallback) const {
+    const char* text = e.Attribute(attr);
     if (!text) return fallback;
     const auto v = parse_numbers(e, attr, text);
     if (v.size() != 3) fail(e, std::string("attribute '") + attr + "' must be three numbers, got '" + text + "'");
     return {v[0], v[1], v[2]};
   }
 
-  std::vector<double> parse_numbers(const tinyxml2::XMLElement* e, const char* attr, const char* text) const {
+  std::vector<double> parse_numbers(Element e, const char* attr, const char* text) const {
     std::vector<double> out;
     const char* s = text;
     while (true) {
@@ -74,8 +106,8 @@ class Reader {
     return out;
   }
 
-  Pose origin(const tinyxml2::XMLElement* parent) const {
-    const auto* o = parent->FirstChildElement("origin");
+  Pose origin(Element parent) const {
+    const Element o = parent.FirstChildElement("origin");
     if (!o) return Pose::Identity();
     Pose H;
     H.p = vector3(o, "xyz", Vec3::Zero());
@@ -83,14 +115,14 @@ class Reader {
     return H;
   }
 
-  InertialDescription inertial(const tinyxml2::XMLElement* e) const {
+  InertialDescription inertial(Element e) const {
     InertialDescription in;
     in.origin = origin(e);
-    const auto* mass = e->FirstChildElement("mass");
+    const Element mass = e.FirstChildElement("mass");
     if (!mass) fail(e, "missing <mass>");
     in.mass = number(mass, "value", std::nullopt);
     if (!(in.mass > 0.0)) fail(mass, "mass must be positive, got " + std::to_string(in.mass));
-    const auto* I = e->FirstChildElement("inertia");
+    const Element I = e.FirstChildElement("inertia");
     if (!I) fail(e, "missing <inertia>");
     const double ixx = number(I, "ixx", std::nullopt), iyy = number(I, "iyy", std::nullopt),
                  izz = number(I, "izz", std::nullopt);
@@ -102,7 +134,7 @@ class Reader {
 
   /// A physical inertia tensor is positive definite and its principal moments obey the
   /// triangle inequality (each at most the sum of the other two).
-  void check_inertia(const tinyxml2::XMLElement* e, const Mat3& I) const {
+  void check_inertia(Element e, const Mat3& I) const {
     Eigen::SelfAdjointEigenSolver<Mat3> eig(I);
     const Vec3 d = eig.eigenvalues();
     if (!(d.minCoeff() > 0.0)) fail(e, "inertia is not positive definite");
@@ -112,19 +144,19 @@ class Reader {
                   ", " + std::to_string(d(1)) + ", " + std::to_string(d(2)) + ")");
   }
 
-  void collision(const tinyxml2::XMLElement* e, LinkDescription& link) const {
-    const auto* g = e->FirstChildElement("geometry");
+  void collision(Element e, LinkDescription& link) const {
+    const Element g = e.FirstChildElement("geometry");
     if (!g) fail(e, "missing <geometry>");
     CollisionShape s;
     s.origin = origin(e);
-    if (const auto* sph = g->FirstChildElement("sphere")) {
+    if (const Element sph = g.FirstChildElement("sphere")) {
       s.type = CollisionShape::Type::Sphere;
       s.radius = positive(sph, "radius");
-    } else if (const auto* cyl = g->FirstChildElement("cylinder")) {
+    } else if (const Element cyl = g.FirstChildElement("cylinder")) {
       s.type = CollisionShape::Type::Cylinder;
       s.radius = positive(cyl, "radius");
       s.length = positive(cyl, "length");
-    } else if (const auto* box = g->FirstChildElement("box")) {
+    } else if (const Element box = g.FirstChildElement("box")) {
       s.type = CollisionShape::Type::Box;
       s.size = vector3(box, "size", Vec3::Constant(-1.0));
       if (!(s.size.minCoeff() > 0.0)) fail(box, "box size must be three positive numbers");
@@ -135,18 +167,18 @@ class Reader {
     link.collisions.push_back(s);
   }
 
-  double positive(const tinyxml2::XMLElement* e, const char* attr) const {
+  double positive(Element e, const char* attr) const {
     const double v = number(e, attr, std::nullopt);
     if (!(v > 0.0)) fail(e, std::string("attribute '") + attr + "' must be positive");
     return v;
   }
 
-  JointDescription joint(const tinyxml2::XMLElement* e) const {
+  JointDescription joint(Element e) const {
     JointDescription j;
-    const char* name = e->Attribute("name");
+    const char* name = e.Attribute("name");
     if (!name || !*name) fail(e, "joint without a name");
     j.name = name;
-    const char* type = e->Attribute("type");
+    const char* type = e.Attribute("type");
     if (!type) fail(e, "missing attribute 'type'");
     const std::string t = type;
     if (t == "revolute") j.type = JointDescription::Type::Revolute;
@@ -154,21 +186,21 @@ class Reader {
     else if (t == "prismatic") j.type = JointDescription::Type::Prismatic;
     else if (t == "fixed") j.type = JointDescription::Type::Fixed;
     else fail(e, "unknown joint type '" + t + "' (supported: revolute, continuous, prismatic, fixed)");
-    const auto* parent = e->FirstChildElement("parent");
-    const auto* child = e->FirstChildElement("child");
-    if (!parent || !parent->Attribute("link")) fail(e, "missing <parent link=...>");
-    if (!child || !child->Attribute("link")) fail(e, "missing <child link=...>");
-    j.parent = parent->Attribute("link");
-    j.child = child->Attribute("link");
+    const Element parent = e.FirstChildElement("parent");
+    const Element child = e.FirstChildElement("child");
+    if (!parent || !parent.Attribute("link")) fail(e, "missing <parent link=...>");
+    if (!child || !child.Attribute("link")) fail(e, "missing <child link=...>");
+    j.parent = parent.Attribute("link");
+    j.child = child.Attribute("link");
     j.origin = origin(e);
     if (j.type != JointDescription::Type::Fixed) {
-      if (const auto* axis = e->FirstChildElement("axis")) {
+      if (const Element axis = e.FirstChildElement("axis")) {
         const Vec3 a = vector3(axis, "xyz", Vec3::UnitX());
         if (a.norm() < 1e-9) fail(axis, "joint axis is zero");
         j.axis = a.normalized();
       }
     }
-    const auto* limit = e->FirstChildElement("limit");
+    const Element limit = e.FirstChildElement("limit");
     if (j.type == JointDescription::Type::Revolute || j.type == JointDescription::Type::Prismatic) {
       if (!limit) fail(e, "a " + t + " joint needs <limit lower upper effort velocity>");
       j.has_limits = true;
@@ -180,7 +212,7 @@ class Reader {
       j.effort = number(limit, "effort", 0.0);
       j.velocity = number(limit, "velocity", 0.0);
     }
-    if (const auto* dyn = e->FirstChildElement("dynamics")) {
+    if (const Element dyn = e.FirstChildElement("dynamics")) {
       j.damping = number(dyn, "damping", 0.0);
       j.friction = number(dyn, "friction", 0.0);
       if (j.damping < 0.0) fail(dyn, "negative damping");
@@ -189,26 +221,26 @@ class Reader {
     return j;
   }
 
-  RobotDescription robot(const tinyxml2::XMLDocument& doc) const {
-    const auto* root = doc.FirstChildElement("robot");
-    if (!root) fail(nullptr, "no <robot> element");
+  RobotDescription robot(Element root, const pugi::xml_document& doc) const {
+    (void)doc;
+    if (!root || std::string(root.Name()) != "robot") fail(Element(), "no <robot> element");
     RobotDescription d;
     d.source = source_;
-    d.name = root->Attribute("name") ? root->Attribute("name") : "";
+    d.name = root.Attribute("name") ? root.Attribute("name") : "";
     std::set<std::string> link_names;
-    for (const auto* e = root->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
+    for (Element e = root.FirstChildElement("link"); e; e = e.NextSiblingElement("link")) {
       LinkDescription link;
-      const char* name = e->Attribute("name");
+      const char* name = e.Attribute("name");
       if (!name || !*name) fail(e, "link without a name");
       link.name = name;
       if (!link_names.insert(link.name).second) fail(e, "duplicate link name");
-      if (const auto* in = e->FirstChildElement("inertial")) link.inertial = inertial(in);
-      for (const auto* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision"))
+      if (const Element in = e.FirstChildElement("inertial")) link.inertial = inertial(in);
+      for (Element c = e.FirstChildElement("collision"); c; c = c.NextSiblingElement("collision"))
         collision(c, link);
       d.links.push_back(std::move(link));
     }
     std::set<std::string> joint_names;
-    for (const auto* e = root->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    for (Element e = root.FirstChildElement("joint"); e; e = e.NextSiblingElement("joint")) {
       JointDescription j = joint(e);
       if (!joint_names.insert(j.name).second) fail(e, "duplicate joint name");
       if (!link_names.count(j.parent)) fail(e, "parent link '" + j.parent + "' is not defined");
@@ -232,13 +264,19 @@ const LinkDescription* RobotDescription::find_link(const std::string& link_name)
 }
 
 RobotDescription parse_urdf(const std::string& xml, const std::string& source) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+  std::vector<std::size_t> line_starts{0};
+  for (std::size_t i = 0; i < xml.size(); ++i)
+    if (xml[i] == '\n') line_starts.push_back(i + 1);
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default | pugi::parse_declaration);
+  if (!parsed) {
+    const auto offset = static_cast<std::size_t>(std::max<std::ptrdiff_t>(parsed.offset, 0));
+    const auto line = std::upper_bound(line_starts.begin(), line_starts.end(), offset) - line_starts.begin();
     std::ostringstream msg;
-    msg << source << ":" << doc.ErrorLineNum() << ": malformed XML: " << doc.ErrorStr();
+    msg << source << ":" << line << ": malformed XML: " << parsed.description();
     throw DescriptionError(msg.str());
   }
-  return Reader(source).robot(doc);
+  return Reader(source).robot(Element(doc.document_element(), &line_starts), doc);
 }
 
 RobotDescription read_urdf(const std::string& path) {
