@@ -36,6 +36,9 @@ volatile std::sig_atomic_t stop_signal = 0;
 
 extern "C" void request_stop(int signal_number) { stop_signal = signal_number; }
 
+// SIGPIPE (stderr piped into `head`, say) would kill the process before it removes its
+// temporary directories; ignored, it turns into a failed write that the run reports or, for
+// messages, survives.
 class SignalGuard {
  public:
   SignalGuard() {
@@ -45,15 +48,21 @@ class SignalGuard {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &old_int_);
     sigaction(SIGTERM, &action, &old_term_);
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    sigaction(SIGPIPE, &ignore, &old_pipe_);
   }
   ~SignalGuard() {
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGPIPE, &old_pipe_, nullptr);
   }
 
  private:
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
+  struct sigaction old_pipe_ {};
 };
 
 const char* const usage_text =
@@ -272,8 +281,7 @@ int simulate(System& system, const RunOptions& o, const std::string& name, std::
       de.step_size.value_or((settings.stop_time - settings.start_time) / 500.0));
   settings.tolerance = o.tolerance ? o.tolerance : de.tolerance;
   settings.max_step_halvings = o.max_step_halvings;
-  const TimeGrid check_grid(settings);  // rejects a bad interval before any file is written
-  (void)check_grid;
+  TimeGrid{settings};  // throws on a bad interval before any file is written
 
   const std::string algorithm_name =
       o.algorithm.value_or(system.default_algorithm().value_or("gauss-seidel"));
@@ -456,6 +464,7 @@ int run_cli(int argc, const char* const argv[], std::ostream& out, std::ostream&
     return 0;
   }
   try {
+    SignalGuard signals;
     const bool runs = command == "run" || command == "run-single";
     if (!runs && command != "inspect" && command != "validate") {
       throw UsageError("unknown command \"" + command + "\"");
@@ -473,7 +482,6 @@ int run_cli(int argc, const char* const argv[], std::ostream& out, std::ostream&
       return validate_command(file, out);
     }
     const RunOptions options = parse_run_options(args, 2);
-    SignalGuard signals;
     std::unique_ptr<System> system;
     std::string name;
     if (command == "run") {

@@ -170,25 +170,29 @@ void FmuSlave::exit_initialization_mode() {
   check(f().fmi2ExitInitializationMode(component_), "fmi2ExitInitializationMode", "");
 }
 
-#define LWR_TRACE_ARGS(values) \
-  (log_context_.settings.fmi_calls ? "vr=" + list(vr, n) + ", value=" + list(values, n) : std::string())
+// The arguments of a get or set call, spelled out only when calls are traced.
+template <typename T>
+std::string FmuSlave::trace(const fmi2ValueReference* vr, std::size_t n, const T* values) const {
+  if (!log_context_.settings.fmi_calls) return {};
+  return "vr=" + list(vr, n) + ", value=" + list(values, n);
+}
 
 void FmuSlave::get_real(const fmi2ValueReference* vr, std::size_t n, double* values) {
   if (n == 0) return;
   const fmi2Status status = f().fmi2GetReal(component_, vr, n, values);
-  check(status, "fmi2GetReal", LWR_TRACE_ARGS(values));
+  check(status, "fmi2GetReal", trace(vr, n, values));
 }
 
 void FmuSlave::get_integer(const fmi2ValueReference* vr, std::size_t n, int* values) {
   if (n == 0) return;
   const fmi2Status status = f().fmi2GetInteger(component_, vr, n, values);
-  check(status, "fmi2GetInteger", LWR_TRACE_ARGS(values));
+  check(status, "fmi2GetInteger", trace(vr, n, values));
 }
 
 void FmuSlave::get_boolean(const fmi2ValueReference* vr, std::size_t n, int* values) {
   if (n == 0) return;
   const fmi2Status status = f().fmi2GetBoolean(component_, vr, n, values);
-  check(status, "fmi2GetBoolean", LWR_TRACE_ARGS(values));
+  check(status, "fmi2GetBoolean", trace(vr, n, values));
 }
 
 void FmuSlave::get_string(const fmi2ValueReference* vr, std::size_t n, std::string* values) {
@@ -201,32 +205,30 @@ void FmuSlave::get_string(const fmi2ValueReference* vr, std::size_t n, std::stri
     }
     values[i] = raw[i] != nullptr ? raw[i] : "";
   }
-  check(status, "fmi2GetString", LWR_TRACE_ARGS(values));
+  check(status, "fmi2GetString", trace(vr, n, values));
 }
 
 void FmuSlave::set_real(const fmi2ValueReference* vr, std::size_t n, const double* values) {
   if (n == 0) return;
-  check(f().fmi2SetReal(component_, vr, n, values), "fmi2SetReal", LWR_TRACE_ARGS(values));
+  check(f().fmi2SetReal(component_, vr, n, values), "fmi2SetReal", trace(vr, n, values));
 }
 
 void FmuSlave::set_integer(const fmi2ValueReference* vr, std::size_t n, const int* values) {
   if (n == 0) return;
-  check(f().fmi2SetInteger(component_, vr, n, values), "fmi2SetInteger", LWR_TRACE_ARGS(values));
+  check(f().fmi2SetInteger(component_, vr, n, values), "fmi2SetInteger", trace(vr, n, values));
 }
 
 void FmuSlave::set_boolean(const fmi2ValueReference* vr, std::size_t n, const int* values) {
   if (n == 0) return;
-  check(f().fmi2SetBoolean(component_, vr, n, values), "fmi2SetBoolean", LWR_TRACE_ARGS(values));
+  check(f().fmi2SetBoolean(component_, vr, n, values), "fmi2SetBoolean", trace(vr, n, values));
 }
 
 void FmuSlave::set_string(const fmi2ValueReference* vr, std::size_t n, const std::string* values) {
   if (n == 0) return;
   std::vector<fmi2String> raw(n);
   for (std::size_t i = 0; i < n; ++i) raw[i] = values[i].c_str();
-  check(f().fmi2SetString(component_, vr, n, raw.data()), "fmi2SetString", LWR_TRACE_ARGS(values));
+  check(f().fmi2SetString(component_, vr, n, raw.data()), "fmi2SetString", trace(vr, n, values));
 }
-
-#undef LWR_TRACE_ARGS
 
 StepResult FmuSlave::do_step(double time, double step_size) {
   const fmi2Status status = f().fmi2DoStep(component_, time, step_size, fmi2False);

@@ -91,14 +91,14 @@ std::unique_ptr<System> System::from_structure(const SystemStructure& structure,
       system->set_start_value(name, p.value);
     }
   }
-  for (const auto& connection : structure.connections) system->connect(connection, structure);
+  for (const auto& connection : structure.connections) system->connect(connection);
 
   check_connections(system->connections_, system->feedthroughs(),
                     [&](const VariableId& id) { return system->name_of(id); });
   return system;
 }
 
-void System::connect(const SsdConnection& c, const SystemStructure& /*structure*/) {
+void System::connect(const SsdConnection& c) {
   const std::string where = "connection " + c.start_element + "." + c.start_connector + " -> " +
                             c.end_element + "." + c.end_connector + " (line " +
                             std::to_string(c.line) + "): ";

@@ -284,6 +284,32 @@ TEST_F(CliTest, AppliesAnInputFileInterpolatedLinearly) {
   EXPECT_GT(constant.at("x").back(), 0.0);
 }
 
+TEST_F(CliTest, RemovesTheUnpackedFmuWhenStderrIsAClosedPipe) {
+  // As in `lwr-cosim ... 2>&1 | head -1`: writes to stderr raise SIGPIPE once the reader is
+  // gone, which must not kill the process before it cleans up.
+  const auto tmpdir = scratch_->path() / "tmp";
+  std::filesystem::create_directory(tmpdir);
+  int pipe_ends[2];
+  ASSERT_EQ(pipe(pipe_ends), 0);
+  close(pipe_ends[0]);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(pipe_ends[1], 2);
+    if (chdir(scratch_->path().c_str()) != 0) _exit(126);
+    setenv("TMPDIR", tmpdir.c_str(), 1);
+    execl(LWR_COSIM_EXE, LWR_COSIM_EXE, "run-single", fmu_.c_str(), "--stop-time", "0.1",
+          "--step-size", "0.01", "--log-fmi-calls", "--output-file", "piped.csv",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(pipe_ends[1]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_TRUE(std::filesystem::is_empty(tmpdir)) << "the unpacked FMU was left behind";
+}
+
 TEST_F(CliTest, StopsCleanlyOnSigintKeepingTheRowsAndRemovingTheTemporaryFiles) {
   // A run far longer than the test: it is stopped once it has written some rows.
   const auto tmpdir = scratch_->path() / "tmp";

@@ -57,6 +57,8 @@ class FmuSlave final : public Slave {
 
  private:
   void check(fmi2Status status, const char* function, const std::string& arguments);
+  template <typename T>
+  std::string trace(const fmi2ValueReference* vr, std::size_t n, const T* values) const;
   const Fmi2Functions& f() const { return fmu_->library().functions(); }
 
   std::shared_ptr<const Fmu> fmu_;

@@ -62,7 +62,7 @@ class System {
 
  private:
   System() = default;
-  void connect(const SsdConnection& connection, const SystemStructure& structure);
+  void connect(const SsdConnection& connection);
 
   std::vector<Component> components_;
   std::vector<Connection> connections_;
