@@ -135,6 +135,27 @@ TEST(Execution, RollsBackAndRetriesADiscardedStepInHalves) {
   EXPECT_EQ(recorder.times, (std::vector<double>{0.0, 0.5, 1.0}));
 }
 
+TEST(Execution, HalvesAgainWhereAHalfIsDiscardedAtDyadicTimes) {
+  // Steps longer than 0.1 s are refused inside [0.3, 0.4): of the step [0, 0.4] the first
+  // half passes, the second is halved again into [0.2, 0.3] and [0.3, 0.4] (0.1 each).
+  std::vector<std::string> journal;
+  MockSlave slave("s", journal);
+  slave.step = [](MockSlave&, double t, double h) {
+    return (t + h > 0.3 && h > 0.1) ? StepResult::discarded : StepResult::accepted;
+  };
+  ExecutionSettings settings;
+  settings.stop_time = 0.4;
+  settings.step_size = 0.4;
+  Recorder recorder;
+  const auto result = run_one(slave, settings, recorder);
+  ASSERT_EQ(result.status, ExecutionStatus::completed) << result.message;
+  EXPECT_EQ(result.rejected_steps, 2u);
+  // t_n + k h / 2^m as computed, which for 0.75 * 0.4 is not the double nearest 0.3
+  EXPECT_EQ(slave.step_times, (std::vector<double>{0.0, 0.0, 0.5 * 0.4, 0.5 * 0.4, 0.75 * 0.4}));
+  EXPECT_EQ(slave.step_sizes, (std::vector<double>{0.4, 0.2, 0.2, 0.1, 0.1}));
+  EXPECT_EQ(recorder.times, (std::vector<double>{0.0, 0.4}));
+}
+
 TEST(Execution, StopsWithTheReasonWhenASlaveCannotSaveItsState) {
   std::vector<std::string> journal;
   MockSlave a("a", journal), b("b", journal);
