@@ -17,10 +17,11 @@ set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
 option(LWR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LWR_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by ctest)" ON)
 option(LWR_BUILD_MASTER "Build the co-simulation master" ON)
-# Parts of fmu_src/ or tests/ to leave out of this build tree (a ;-list of folder names).
+# Parts to leave out of this build tree: a ;-list of fmu_src/ folder names and of tests/
+# folders written "tests/NAME".
 set(LWR_SKIP_PARTS "" CACHE STRING "fmu_src/tests sub-folders to skip")
 if(NOT LWR_BUILD_MASTER)
-  list(APPEND LWR_SKIP_PARTS master)
+  list(APPEND LWR_SKIP_PARTS tests/master)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # One folder of tests per part of the project, mirroring the sources.
 foreach(part physics integrator fmi2 fmus master scenarios)
-  if(NOT part IN_LIST LWR_SKIP_PARTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+  if(NOT "tests/${part}" IN_LIST LWR_SKIP_PARTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
 endforeach()
