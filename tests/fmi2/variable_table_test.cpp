@@ -24,6 +24,7 @@ TEST(VariableTable, ArraysGetStructuredNamesAndConsecutiveValueReferences) {
   std::get<RealAccess>(table.find(101)->access).set(7.5);
   EXPECT_EQ(tau[1], 7.5);
   EXPECT_EQ(indexed(indexed("link", 3) + ".p", 2), "link[3].p[2]");
+  EXPECT_EQ(indexed_names("tau", 3), (std::vector<std::string>{"tau[1]", "tau[2]", "tau[3]"}));
 }
 
 TEST(VariableTable, FindsByValueReferenceWhateverTheDeclarationOrder) {

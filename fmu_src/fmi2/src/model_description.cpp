@@ -255,8 +255,14 @@ void check_model(const ModelInfo& info, Problems& problems) {
   }
 }
 
-void check_variable(const ModelInfo& info, const VariableTable& table, const Variable& v,
-                    Problems& problems) {
+using NameIndex = std::unordered_map<std::string, std::size_t>;
+
+void check_variable(const ModelInfo& info, const VariableTable& table, const NameIndex& names,
+                    const Variable& v, Problems& problems) {
+  auto variable_named = [&](const std::string& name) -> const Variable* {
+    const auto it = names.find(name);
+    return it == names.end() ? nullptr : &table.variables()[it->second];
+  };
   if (v.name.empty()) problems.about(v, "empty name");
   if (!v.name.empty() && (std::isspace(static_cast<unsigned char>(v.name.front())) ||
                        std::isspace(static_cast<unsigned char>(v.name.back())))) {
@@ -377,8 +383,8 @@ void check_variable(const ModelInfo& info, const VariableTable& table, const Var
       problems.about(v, "only outputs list dependencies on inputs");
     }
     for (const std::string& name : *v.dependencies) {
-      const auto index = table.index_of(name);
-      if (!index || table.variables()[*index].causality != Causality::input) {
+      const Variable* known = variable_named(name);
+      if (known == nullptr || known->causality != Causality::input) {
         problems.about(v, "depends on \"" + name + "\", which is not an input");
       }
     }
@@ -389,8 +395,8 @@ void check_variable(const ModelInfo& info, const VariableTable& table, const Var
                         "parameters only");
     }
     for (const std::string& name : *v.initial_dependencies) {
-      const auto index = table.index_of(name);
-      if (!index || !is_known_at_initialization(table.variables()[*index])) {
+      const Variable* known = variable_named(name);
+      if (known == nullptr || !is_known_at_initialization(*known)) {
         problems.about(v, "initially depends on \"" + name +
                               "\", which is not an input or an exact-initial variable");
       }
@@ -405,17 +411,20 @@ std::vector<std::string> check_interface(const ModelInfo& info, const VariableTa
   check_model(info, problems);
   if (table.variables().empty()) problems.add("no variables (FMI needs at least one)");
 
-  std::unordered_map<std::string, ValueReference> names;
+  // Names first, so that dependencies may name variables declared later.
+  NameIndex names;
   std::unordered_map<ValueReference, std::string> vrs;
-  for (const Variable& v : table.variables()) {
-    if (auto [it, fresh] = names.emplace(v.name, v.vr); !fresh) {
-      problems.about(v, "name already used by vr " + std::to_string(it->second));
+  const auto& variables = table.variables();
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    const Variable& v = variables[i];
+    if (auto [it, fresh] = names.emplace(v.name, i); !fresh) {
+      problems.about(v, "name already used by vr " + std::to_string(variables[it->second].vr));
     }
     if (auto [it, fresh] = vrs.emplace(v.vr, v.name); !fresh) {
       problems.about(v, "value reference already used by \"" + it->second + "\"");
     }
-    check_variable(info, table, v, problems);
   }
+  for (const Variable& v : variables) check_variable(info, table, names, v, problems);
   const auto independents =
       std::count_if(table.variables().begin(), table.variables().end(),
                     [](const Variable& v) { return v.causality == Causality::independent; });
@@ -648,9 +657,10 @@ void write_variable(std::ostringstream& out, const Variable& v, std::size_t inde
 }
 
 /// "3 7 8": the 1-based ModelVariables indices of `names`, ascending.
-std::string index_list(const VariableTable& table, const std::vector<std::string>& names) {
+std::string index_list(const std::unordered_map<std::string, std::size_t>& positions,
+                       const std::vector<std::string>& names) {
   std::set<std::size_t> indices;
-  for (const std::string& name : names) indices.insert(*table.index_of(name) + 1);
+  for (const std::string& name : names) indices.insert(positions.at(name) + 1);
   std::string text;
   for (const std::size_t index : indices) {
     if (!text.empty()) text += ' ';
@@ -661,11 +671,13 @@ std::string index_list(const VariableTable& table, const std::vector<std::string
 
 void write_structure(std::ostringstream& out, const VariableTable& table) {
   const auto& variables = table.variables();
+  std::unordered_map<std::string, std::size_t> positions;
+  for (std::size_t i = 0; i < variables.size(); ++i) positions.emplace(variables[i].name, i);
   auto unknown = [&](std::size_t position,
                      const std::optional<std::vector<std::string>>& dependencies) {
     Attributes a;
     a.add("index", std::to_string(position + 1));
-    if (dependencies) a.add("dependencies", index_list(table, *dependencies));
+    if (dependencies) a.add("dependencies", index_list(positions, *dependencies));
     out << "      <Unknown" << a.text() << "/>\n";
   };
 

@@ -73,6 +73,13 @@ std::string indexed(std::string_view name, std::size_t index) {
   return result;
 }
 
+std::vector<std::string> indexed_names(std::string_view name, std::size_t count) {
+  std::vector<std::string> names;
+  names.reserve(count);
+  for (std::size_t i = 1; i <= count; ++i) names.push_back(indexed(name, i));
+  return names;
+}
+
 // ---- VariableBuilder ----
 
 template <class F>

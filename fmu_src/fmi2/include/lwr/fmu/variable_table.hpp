@@ -88,6 +88,8 @@ std::optional<Initial> effective_initial(const Variable& variable);
 
 /// "name[i]": the structured-naming form of an array element (FMI uses 1-based indices).
 std::string indexed(std::string_view name, std::size_t index);
+/// {"name[1]", ..., "name[count]"}: e.g. the inputs an output depends on.
+std::vector<std::string> indexed_names(std::string_view name, std::size_t count);
 
 class VariableTable;
 
