@@ -37,7 +37,7 @@ Columns read_result(const std::filesystem::path& file) {
 }
 
 class CliTest : public ::testing::Test {
- protected:
+ public:
   void SetUp() override {
     if (!std::filesystem::exists(LWR_TEST_FMU)) GTEST_SKIP() << "no FMU at " << LWR_TEST_FMU;
     scratch_ = std::make_unique<TemporaryDirectory>("lwr-cli-test-");
@@ -49,11 +49,13 @@ class CliTest : public ::testing::Test {
     const Archive archive = Archive::extract(fmu_);
     md_ = read_model_description(archive.directory() / "modelDescription.xml");
   }
+  const std::filesystem::path& directory() const { return scratch_->path(); }
   testing::ProcessResult lwr_cosim(const std::vector<std::string>& args) {
     return testing::run_program(LWR_COSIM_EXE, args, scratch_->path(), capture_, scratch_->path());
   }
   bool has(const std::string& name) const { return md_.find_variable(name) != nullptr; }
 
+ protected:
   std::unique_ptr<TemporaryDirectory> scratch_;
   std::filesystem::path capture_;
   std::filesystem::path fmu_;
@@ -120,26 +122,58 @@ Columns step_directly(const std::filesystem::path& fmu_file, const ModelDescript
   return columns;
 }
 
-TEST_F(CliTest, RunSingleGivesTheTrajectoryOfSteppingTheFmuDirectly) {
-  if (!has("x0") || !has("v0")) GTEST_SKIP() << "the test FMU is not the MassSpringDamper";
-  const auto result = lwr_cosim({"run-single", fmu_.string(), "--stop-time", "2", "--step-size",
-                                 "0.01", "--start-value", "x0", "0.1", "--start-value", "v0",
-                                 "-0.5", "--output-file", "single.csv"});
+std::string exact(double value) {
+  std::ostringstream text;
+  text.precision(17);
+  text << value;
+  return text.str();
+}
+
+// Runs `fmu` with run-single and by hand with the same start values, `steps` steps of `h`
+// from 0, and expects the same numbers in every Real output.
+void expect_run_single_equals_direct_stepping(CliTest& test, const std::filesystem::path& fmu,
+                                              const std::map<std::string, double>& start_values,
+                                              double h, int steps, const std::string& moving) {
+  const double stop = steps * h;
+  std::vector<std::string> args = {"run-single", fmu.string(), "--stop-time", exact(stop),
+                                   "--step-size", exact(h), "--output-file", "single.csv"};
+  for (const auto& [name, value] : start_values) {
+    args.insert(args.end(), {"--start-value", name, exact(value)});
+  }
+  const auto result = test.lwr_cosim(args);
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  const Columns master = read_result(scratch_->path() / "single.csv");
-  const Columns direct = step_directly(fmu_, md_, {{"x0", 0.1}, {"v0", -0.5}}, 2.0, 0.01, 200);
-  ASSERT_EQ(master.at("time").size(), 201u);
+  const Archive archive = Archive::extract(fmu);
+  const auto md = read_model_description(archive.directory() / "modelDescription.xml");
+  const Columns master = read_result(test.directory() / "single.csv");
+  const Columns direct = step_directly(fmu, md, start_values, stop, h, steps);
+  ASSERT_EQ(master.at("time").size(), static_cast<std::size_t>(steps) + 1);
   for (const auto& [name, values] : direct) {
     ASSERT_TRUE(master.count(name)) << name;
     // The CSV holds %.17g, which gives back every double exactly: equality, not closeness.
     EXPECT_EQ(master.at(name), values) << name;
   }
   // The trajectory moves, so the comparison means something.
-  EXPECT_NE(master.at("x").back(), master.at("x").front());
+  EXPECT_NE(master.at(moving).back(), master.at(moving).front()) << moving;
 }
 
-// TODO(arm FMU): the same comparison for the arm FMU (run-single equals direct stepping) and
-// a `run` of an .ssd connecting the arm with a second FMU, once that FMU is built here.
+TEST_F(CliTest, RunSingleGivesTheTrajectoryOfSteppingTheFmuDirectly) {
+  if (!has("x0") || !has("v0")) GTEST_SKIP() << "the test FMU is not the MassSpringDamper";
+  expect_run_single_equals_direct_stepping(*this, fmu_, {{"x0", 0.1}, {"v0", -0.5}}, 0.01, 200, "x");
+}
+
+TEST_F(CliTest, RunSingleOfTheArmGivesTheTrajectoryOfSteppingItDirectly) {
+#ifdef LWR_ARM_FMU
+  // Tilted in joint 2 the arm falls under gravity.
+  expect_run_single_equals_direct_stepping(*this, LWR_ARM_FMU, {{"q[2]", 0.3}, {"q[4]", -0.5}},
+                                           0.001, 200, "q[2]");
+#else
+  GTEST_SKIP() << "the arm FMU (target LwrArm_fmu) is not part of this build";
+#endif
+}
+
+// TODO(contact FMU): a `run` of an .ssd connecting the arm's link positions to the contact
+// world FMU and its forces back, once that FMU is built here. The MassSpringDamper cannot be
+// the partner: none of its variables has a unit the arm's ports have.
 
 std::string ssd_text(const std::string& connections, const std::string& experiment) {
   return R"xml(<?xml version="1.0" encoding="UTF-8"?>
