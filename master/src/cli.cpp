@@ -87,6 +87,7 @@ const char* const usage_text =
     "  --tolerance TOL         relative tolerance passed to fmi2SetupExperiment\n"
     "  --max-step-halvings N   retries of a discarded step in halves (default 10)\n"
     "  --max-archive-size B    refuse FMUs that unpack to more than B bytes (default 1 GiB)\n"
+    "  --max-archive-entries N refuse FMUs with more than N entries (default 100000)\n"
     "  --log-level L           error, warning (default), info or debug\n"
     "  --log-fmi-calls         trace every fmi2 call on stderr\n"
     "\n"
@@ -155,6 +156,10 @@ RunOptions parse_run_options(const std::vector<std::string>& args, std::size_t f
       auto n = parse_integer(value());
       if (!n || *n <= 0) throw UsageError("--max-archive-size needs a positive number of bytes");
       o.limits.max_total_bytes = static_cast<std::uint64_t>(*n);
+    } else if (a == "--max-archive-entries") {
+      auto n = parse_integer(value());
+      if (!n || *n <= 0) throw UsageError("--max-archive-entries needs a positive number");
+      o.limits.max_entries = static_cast<std::uint64_t>(*n);
     } else if (a == "--log-level") {
       if (!parse_log_level(value(), o.log.level)) {
         throw UsageError("--log-level is error, warning, info or debug, not \"" + args[i] + "\"");

@@ -117,6 +117,8 @@ TEST_F(LoaderTest, RefusesASymbolicLinkEntry) {
 
 TEST_F(LoaderTest, RefusesAnArchiveBeyondTheSizeLimit) {
   expect_refused(write(entries_), "more than the limit", {"--max-archive-size", "1000"});
+  ASSERT_GE(entries_.size(), 2u);  // modelDescription.xml and the binary at least
+  expect_refused(write(entries_), "more than the limit of 1", {"--max-archive-entries", "1"});
 }
 
 TEST_F(LoaderTest, RefusesAMissingBinary) {
