@@ -1,0 +1,40 @@
+// The integration methods, with the stable integer values and names an FMU parameter uses.
+#ifndef LWR_INTEGRATOR_METHOD_H
+#define LWR_INTEGRATOR_METHOD_H
+
+#include <optional>
+#include <string_view>
+
+namespace lwr::integrator {
+
+/// The integer values are part of the FMUs' interface (an Integer parameter): never renumber,
+/// only append.
+enum class Method : int {
+  cvode_bdf = 0,    ///< CVODE BDF, orders 1..5, dense Newton. For stiff phases (joint-limit walls).
+  cvode_adams = 1,  ///< CVODE Adams-Moulton, orders 1..12, fixed-point iteration. Non-stiff.
+  arkode_erk = 2,   ///< ARKODE ERKStep, adaptive explicit Runge-Kutta (Bogacki-Shampine 3(2)).
+  arkode_dirk = 3,  ///< ARKODE ARKStep, adaptive diagonally implicit RK (SDIRK 4(3)), dense Newton.
+  rk4 = 4,          ///< Classical fixed-step Runge-Kutta, order 4.
+  euler = 5,        ///< Fixed-step explicit (forward) Euler, order 1.
+};
+
+/// Every method, in the order of its integer value.
+inline constexpr Method kAllMethods[] = {Method::cvode_bdf, Method::cvode_adams, Method::arkode_erk,
+                                         Method::arkode_dirk, Method::rk4, Method::euler};
+
+/// "cvode_bdf", "cvode_adams", "arkode_erk", "arkode_dirk", "rk4", "euler".
+std::string_view method_name(Method method);
+
+/// The method with this name (as method_name() spells it), or nothing.
+std::optional<Method> method_from_name(std::string_view name);
+
+/// The method with this integer value, or nothing.
+std::optional<Method> method_from_int(int value);
+
+/// True for the methods with error control (the tolerances apply); false for the fixed-step
+/// ones (the fixed step applies).
+bool is_adaptive(Method method);
+
+}  // namespace lwr::integrator
+
+#endif  // LWR_INTEGRATOR_METHOD_H
