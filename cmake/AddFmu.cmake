@@ -41,6 +41,10 @@ function(add_fmu)
   if(NOT FMU_SOURCES)
     message(FATAL_ERROR "add_fmu(${FMU_NAME}): SOURCES is empty")
   endif()
+  if(NOT TARGET lwr_fmi2 OR NOT TARGET lwr_fmi2_exports)
+    message(FATAL_ERROR "add_fmu(${FMU_NAME}): the glue (fmu_src/fmi2) is not part of this "
+                        "build tree; do not skip fmi2 when building FMUs")
+  endif()
   set(name ${FMU_NAME})
 
   if(FMU_TEST_ONLY)

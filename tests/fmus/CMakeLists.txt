@@ -3,6 +3,10 @@
 #                                 reader, run_command: for the tests of every FMU
 #   lwr_add_fmu_package_test(N)   the generic checks of FMU N (schema, checked-in XML,
 #                                 ModelStructure, start values, NEEDED, exports, archive)
+if(NOT TARGET lwr_fmi2)
+  message(STATUS "tests/fmus: skipped, the glue (fmu_src/fmi2) is not in this build tree")
+  return()
+endif()
 include(AddFmu)
 find_package(Threads REQUIRED)
 
@@ -51,9 +55,5 @@ if(TARGET MassSpringDamper_fmu)
   gtest_discover_tests(mass_spring_damper_test DISCOVERY_TIMEOUT 30)
 endif()
 
-# Further FMUs get their package test here once they exist.
-foreach(name Arm ContactWorld)
-  if(TARGET ${name}_fmu)
-    lwr_add_fmu_package_test(${name})
-  endif()
-endforeach()
+# Other FMUs call lwr_add_fmu_package_test(<NAME>) from their own test folder (added after
+# this one in tests/CMakeLists.txt), e.g. tests/arm for LwrArm.
