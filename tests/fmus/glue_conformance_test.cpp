@@ -387,6 +387,7 @@ TEST_F(Glue, StatusFunctionsAnswerWhatASynchronousSlaveKnows) {
             fmi2Discard);
   double real = 0.0;
   EXPECT_EQ(fmu().fmi2GetRealStatus(instance->component(), fmi2Terminated, &real), fmi2Discard);
+  // A C importer may pass any int as fmi2StatusKind; the glue reads it as an int.
   EXPECT_EQ(fmu().fmi2GetRealStatus(instance->component(), static_cast<fmi2StatusKind>(17),
                                     &real),
             fmi2Error);

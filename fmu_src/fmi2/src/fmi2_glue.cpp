@@ -5,6 +5,8 @@
 #define FMI2_EXPORTING
 #include "fmi2/fmi2.h"
 
+#include <cstring>
+
 #include "instance.hpp"
 
 using lwr::fmu::glue::Instance;
@@ -39,6 +41,16 @@ constexpr unsigned kDoStep = kStepComplete;
 constexpr unsigned kCancelStep = kStepInProgress;
 constexpr unsigned kGetStatus = kStepComplete | kStepInProgress | kStepFailed | kTerminated;
 
+/// The integer an importer passed as an enumeration: C allows any int there, while in C++
+/// reading an enum object outside its enumerators' range is undefined, so it is read as bytes.
+template <class Enum>
+int raw_value(const Enum& value) {
+  static_assert(sizeof(Enum) == sizeof(int), "FMI enumerations are passed as int");
+  int raw;
+  std::memcpy(&raw, &value, sizeof raw);
+  return raw;
+}
+
 template <class Body>
 fmi2Status call(fmi2Component c, const char* function, unsigned legal, Body&& body) noexcept {
   if (c == nullptr) return fmi2Error;  // no instance, no logger to tell
@@ -67,7 +79,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
                               fmi2Boolean loggingOn) {
   (void)visible;  // there is no user interface to show
   try {
-    return Instance::instantiate(lwr::fmu::fmu_definition(), instanceName, fmuType, fmuGUID,
+    return Instance::instantiate(lwr::fmu::fmu_definition(), instanceName, raw_value(fmuType), fmuGUID,
                                  fmuResourceLocation, functions, loggingOn);
   } catch (...) {
     return nullptr;  // instantiate logs its own failures; this only guards the definition
@@ -235,27 +247,27 @@ fmi2Status fmi2CancelStep(fmi2Component c) {
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* value) {
   return call(c, "fmi2GetStatus", kGetStatus,
-              [&](Instance& i) { return i.get_status(s, value); });
+              [&](Instance& i) { return i.get_status(raw_value(s), value); });
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* value) {
   return call(c, "fmi2GetRealStatus", kGetStatus,
-              [&](Instance& i) { return i.get_real_status(s, value); });
+              [&](Instance& i) { return i.get_real_status(raw_value(s), value); });
 }
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer* value) {
   return call(c, "fmi2GetIntegerStatus", kGetStatus,
-              [&](Instance& i) { return i.get_integer_status(s, value); });
+              [&](Instance& i) { return i.get_integer_status(raw_value(s), value); });
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* value) {
   return call(c, "fmi2GetBooleanStatus", kGetStatus,
-              [&](Instance& i) { return i.get_boolean_status(s, value); });
+              [&](Instance& i) { return i.get_boolean_status(raw_value(s), value); });
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String* value) {
   return call(c, "fmi2GetStringStatus", kGetStatus,
-              [&](Instance& i) { return i.get_string_status(s, value); });
+              [&](Instance& i) { return i.get_string_status(raw_value(s), value); });
 }
 
 }  // extern "C"

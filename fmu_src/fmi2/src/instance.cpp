@@ -285,7 +285,7 @@ Instance::Instance(const FmuDefinition& definition, std::string name,
       logger_(callbacks, std::move(name), all_log_categories(definition.info), logging_on) {}
 
 Instance* Instance::instantiate(const FmuDefinition& definition, fmi2String instance_name,
-                                fmi2Type fmu_type, fmi2String guid,
+                                int fmu_type, fmi2String guid,
                                 fmi2String resource_location,
                                 const fmi2CallbackFunctions* functions,
                                 fmi2Boolean logging_on) {
@@ -303,7 +303,7 @@ Instance* Instance::instantiate(const FmuDefinition& definition, fmi2String inst
     if (name.empty()) return refuse("instanceName must be a non-empty string");
     if (fmu_type != fmi2CoSimulation) {
       return refuse(info.model_identifier + " implements FMI 2.0 Co-Simulation only (fmuType " +
-                    std::to_string(static_cast<int>(fmu_type)) + " requested)");
+                    std::to_string(fmu_type) + " requested)");
     }
     if (guid == nullptr) return refuse("fmuGUID is NULL");
 
@@ -940,24 +940,23 @@ fmi2Status Instance::do_step(fmi2Real t, fmi2Real h) {
   return fmi2Error;
 }
 
-fmi2Status Instance::status_not_available(fmi2StatusKind kind, const char* type_name) {
+fmi2Status Instance::status_not_available(int kind, const char* type_name) {
   // FMI 2.0 section 4.2.3: a status the slave cannot give is answered with fmi2Discard.
   static constexpr const char* kinds[] = {"fmi2DoStepStatus", "fmi2PendingStatus",
                                           "fmi2LastSuccessfulTime", "fmi2Terminated"};
-  const int k = static_cast<int>(kind);
-  if (k < 0 || k > 3) return reject("unknown fmi2StatusKind " + std::to_string(k));
+  if (kind < 0 || kind > 3) return reject("unknown fmi2StatusKind " + std::to_string(kind));
   logger_.log(LogLevel::discard, "logStatusDiscard",
-              std::string(function_) + ": " + kinds[k] + " is not a " + type_name +
+              std::string(function_) + ": " + kinds[kind] + " is not a " + type_name +
                   " status of this FMU (fmi2DoStep runs synchronously, never pending)");
   return fmi2Discard;
 }
 
-fmi2Status Instance::get_status(fmi2StatusKind kind, fmi2Status* value) {
+fmi2Status Instance::get_status(int kind, fmi2Status* value) {
   if (value == nullptr) return reject("value is NULL");
   return status_not_available(kind, "fmi2Status");
 }
 
-fmi2Status Instance::get_real_status(fmi2StatusKind kind, fmi2Real* value) {
+fmi2Status Instance::get_real_status(int kind, fmi2Real* value) {
   if (value == nullptr) return reject("value is NULL");
   if (kind == fmi2LastSuccessfulTime) {
     *value = last_successful_time_;
@@ -966,12 +965,12 @@ fmi2Status Instance::get_real_status(fmi2StatusKind kind, fmi2Real* value) {
   return status_not_available(kind, "Real");
 }
 
-fmi2Status Instance::get_integer_status(fmi2StatusKind kind, fmi2Integer* value) {
+fmi2Status Instance::get_integer_status(int kind, fmi2Integer* value) {
   if (value == nullptr) return reject("value is NULL");
   return status_not_available(kind, "Integer");
 }
 
-fmi2Status Instance::get_boolean_status(fmi2StatusKind kind, fmi2Boolean* value) {
+fmi2Status Instance::get_boolean_status(int kind, fmi2Boolean* value) {
   if (value == nullptr) return reject("value is NULL");
   if (kind == fmi2Terminated) {
     *value = terminated_ ? fmi2True : fmi2False;
@@ -980,7 +979,7 @@ fmi2Status Instance::get_boolean_status(fmi2StatusKind kind, fmi2Boolean* value)
   return status_not_available(kind, "Boolean");
 }
 
-fmi2Status Instance::get_string_status(fmi2StatusKind kind, fmi2String* value) {
+fmi2Status Instance::get_string_status(int kind, fmi2String* value) {
   if (value == nullptr) return reject("value is NULL");
   return status_not_available(kind, "String");
 }

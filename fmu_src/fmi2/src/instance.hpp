@@ -96,8 +96,9 @@ Snapshot decode_snapshot(const std::uint8_t* bytes, std::size_t size, const std:
 class Instance {
  public:
   /// A new instance, or null with the reason sent to functions->logger (when there is one).
+  /// Enumerations from the importer arrive as int: any value is possible there.
   static Instance* instantiate(const FmuDefinition& definition, fmi2String instance_name,
-                               fmi2Type fmu_type, fmi2String guid,
+                               int fmu_type, fmi2String guid,
                                fmi2String resource_location,
                                const fmi2CallbackFunctions* functions, fmi2Boolean logging_on);
 
@@ -138,11 +139,11 @@ class Instance {
                                    fmi2FMUstate* state);
 
   fmi2Status do_step(fmi2Real current_communication_point, fmi2Real step_size);
-  fmi2Status get_status(fmi2StatusKind kind, fmi2Status* value);
-  fmi2Status get_real_status(fmi2StatusKind kind, fmi2Real* value);
-  fmi2Status get_integer_status(fmi2StatusKind kind, fmi2Integer* value);
-  fmi2Status get_boolean_status(fmi2StatusKind kind, fmi2Boolean* value);
-  fmi2Status get_string_status(fmi2StatusKind kind, fmi2String* value);
+  fmi2Status get_status(int kind, fmi2Status* value);
+  fmi2Status get_real_status(int kind, fmi2Real* value);
+  fmi2Status get_integer_status(int kind, fmi2Integer* value);
+  fmi2Status get_boolean_status(int kind, fmi2Boolean* value);
+  fmi2Status get_string_status(int kind, fmi2String* value);
 
   /// A function this FMU does not provide: logs why and returns fmi2Error.
   fmi2Status unsupported(const std::string& why);
@@ -169,7 +170,7 @@ class Instance {
   fmi2Status set_values(const fmi2ValueReference vr[], std::size_t nvr, const Value value[],
                         VariableType type, const char* type_name, Check&& check,
                         Apply&& apply);
-  fmi2Status status_not_available(fmi2StatusKind kind, const char* type_name);
+  fmi2Status status_not_available(int kind, const char* type_name);
 
   Snapshot capture() const;
   Snapshot* owned(fmi2FMUstate state) const;
