@@ -25,6 +25,7 @@ endforeach()
 add_library(lwr_integrator STATIC
   src/arkode_dirk_stepper.cpp
   src/arkode_erk_stepper.cpp
+  src/arkode_evolve.cpp
   src/cvode_stepper.cpp
   src/fixed_step_stepper.cpp
   src/integrator.cpp

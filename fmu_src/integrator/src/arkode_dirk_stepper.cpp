@@ -1,21 +1,29 @@
 // ARKODE ARKStep with an implicit table only (the L-stable ESDIRK ARK4(3)6L[2]SA) and a dense
-// Newton solver. A restart is an ARKStepReInit.
+// Newton solver. A restart is an ARKStepReInit (arkode_evolve.h).
 #include <arkode/arkode_arkstep.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
 
+#include "arkode_evolve.h"
 #include "sundials_handles.h"
 
 namespace lwr::integrator {
 namespace {
+
+const ArkodeCalls kCalls = {
+    [](void* memory, double t, N_Vector y) {
+      return ARKStepReInit(memory, nullptr, sundials_rhs, t, y);
+    },
+    ARKStepSetInitStep, ARKStepSetStopTime, ARKStepEvolve};
 
 class DirkStepper final : public Stepper {
  public:
   DirkStepper(RhsAdapter& rhs, const Settings& settings)
       : rhs_(rhs),
         max_steps_(settings.max_steps_per_advance),
+        start_(rhs.size()),
         y_(checked(NVectorHandle(N_VNew_Serial(rhs.size(), context_.get())), "an N_Vector")),
         memory_(create(y_.get(), context_.get()), ARKStepFree, "ARKStep") {
     const int n = rhs.size();
@@ -25,17 +33,24 @@ class DirkStepper final : public Stepper {
     check(ARKStepSetUserData(ark, &rhs_), "ARKStepSetUserData");
     check(ARKStepSStolerances(ark, settings.relative_tolerance, settings.absolute_tolerance),
           "ARKStepSStolerances");
-    // Chosen on the benchmark (integrator.h): in contact with the stiff walls it took half the
-    // evaluations of ARKStep's default SDIRK 5(3)4, and as many in free motion.
+    // Chosen on the benchmark (integrator.h) among ARKStep's 4th- and 3rd-order tables:
+    // with the stiff walls at rtol 1e-6 it took 82 evaluations per step where the default
+    // SDIRK 5(3)4 took 107; in free motion as many as the others (31, one step, of which 14
+    // for the Jacobian). ESDIRK4(3)6L[2]SA cost the same with a smaller error, but one of its
+    // stages lies at 1.04 h, past t_out, where the inputs no longer hold; here every c <= 1.
     check(ARKStepSetTableNum(ark, ARKODE_ARK436L2SA_DIRK_6_3_4, ARKODE_ERK_NONE),
           "ARKStepSetTableNum");
-    // ARKStep's Newton test scales the first correction by the convergence rate carried over
-    // from earlier stages and steps, and with the default decay (0.3) that rate falls so low
-    // that a step whose size changed (as the last one before t_out does) stops after one
-    // iteration with a Newton matrix built for the old step: on a harmonic oscillator at
-    // rtol 1e-7 that left an error of 3e-4. A decay of 1 keeps the rate at 1 until the next
-    // matrix update, so the first correction itself must be small.
-    check(ARKStepSetNonlinCRDown(ark, 1.0), "ARKStepSetNonlinCRDown");
+    // ARKStep's Newton test scales the first correction by a convergence rate carried over
+    // from earlier stages and steps (reset only when the Newton matrix is rebuilt), and that
+    // rate can fall so low that a step whose size changed by less than the default 20% (as
+    // the last one before t_out often does) stops after one iteration with the matrix of the
+    // old step: on a harmonic oscillator at rtol 1e-7 that left an error of 3e-4 (10^4 tol).
+    // Rebuilding the matrix at every change of step size (from the stored Jacobian, so no
+    // extra evaluations) resets the rate. Measured: the error back to ~80 tol, and with the
+    // walls as many evaluations as without (85 per step; a convergence-rate decay of 1, the
+    // other remedy, doubled them).
+    check(ARKStepSetDeltaGammaMax(ark, 1e-12), "ARKStepSetDeltaGammaMax");
+    check(ARKStepSetMaxNumSteps(ark, max_steps_), "ARKStepSetMaxNumSteps");
     if (settings.max_step > 0.0) check(ARKStepSetMaxStep(ark, settings.max_step), "ARKStepSetMaxStep");
     matrix_ = checked(MatrixHandle(SUNDenseMatrix(n, n, context_.get())), "a dense matrix");
     linear_solver_ = checked(
@@ -53,32 +68,17 @@ class DirkStepper final : public Stepper {
     messages_.clear();
     StepOutcome outcome;
 
-    int flag = ARK_SUCCESS;
-    if (restart) {
-      std::copy(x, x + n, y);
-      flag = ARKStepReInit(ark, nullptr, sundials_rhs, t, y_.get());
-      if (flag == ARK_SUCCESS) flag = ARKStepSetInitStep(ark, step_hint);
-    }
+    if (restart) std::copy(x, x + n, y);
     const SolverCounters before = restart ? SolverCounters{} : read_counters();
-    if (flag == ARK_SUCCESS) flag = ARKStepSetStopTime(ark, t_out);
-    double t_reached = t;
-    // One step per call: when a step fails, ARKODE 6.4 returns the time of the failing stage
-    // with the state of the last completed step, so the time that belongs to the state is
-    // the one of the last call that succeeded. ARK_SUCCESS here: a step, t_out not reached.
-    for (long steps = 0; flag == ARK_SUCCESS; ++steps) {
-      if (steps == max_steps_) {
-        flag = ARK_TOO_MUCH_WORK;
-        messages_.last_error.set("ARKStep: %ld steps taken before reaching t_out", max_steps_);
-        break;
-      }
-      double t_step = t_reached;
-      flag = ARKStepEvolve(ark, t_out, y_.get(), &t_step, ARK_ONE_STEP);
-      if (flag >= 0) t_reached = t_step;
-    }
+    const ArkodeEnd end = arkode_evolve(kCalls, ark, y_.get(), t, t_out, step_hint, restart,
+                                        max_steps_, start_, messages_.last_error);
+    const int flag = end.flag;
+    const double t_reached = end.t_reached;
     std::copy(y, y + n, x);
     outcome.t_reached = t_reached;
     add_counter_deltas(before, read_counters(), outcome);
     outcome.warnings = messages_.warnings;
+    // The controller's proposal after the last step (see arkode_evolve.h).
     ARKStepGetCurrentStep(ark, &outcome.next_step_hint);
 
     if (flag < 0) {
@@ -129,6 +129,7 @@ class DirkStepper final : public Stepper {
   SundialsContext context_;
   RhsAdapter& rhs_;
   long max_steps_;
+  std::vector<double> start_;  // x at the start of a restarted advance, for a replay
   SolverMessages messages_;
   NVectorHandle y_;
   MatrixHandle matrix_;

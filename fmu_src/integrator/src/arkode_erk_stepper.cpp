@@ -1,19 +1,25 @@
 // ARKODE ERKStep, adaptive explicit Runge-Kutta with the Bogacki-Shampine 3(2) table. A restart
-// is an ERKStepReInit, which also drops the last stage that FSAL would reuse.
+// is an ERKStepReInit (arkode_evolve.h), which also drops the last stage FSAL would reuse.
 #include <arkode/arkode_erkstep.h>
 
 #include <algorithm>
 
+#include "arkode_evolve.h"
 #include "sundials_handles.h"
 
 namespace lwr::integrator {
 namespace {
+
+const ArkodeCalls kCalls = {
+    [](void* memory, double t, N_Vector y) { return ERKStepReInit(memory, sundials_rhs, t, y); },
+    ERKStepSetInitStep, ERKStepSetStopTime, ERKStepEvolve};
 
 class ErkStepper final : public Stepper {
  public:
   ErkStepper(RhsAdapter& rhs, const Settings& settings)
       : rhs_(rhs),
         max_steps_(settings.max_steps_per_advance),
+        start_(rhs.size()),
         y_(checked(NVectorHandle(N_VNew_Serial(rhs.size(), context_.get())), "an N_Vector")),
         memory_(create(y_.get(), context_.get()), ERKStepFree, "ERKStep") {
     void* erk = memory_.get();
@@ -25,6 +31,7 @@ class ErkStepper final : public Stepper {
     // Chosen on the benchmark (integrator.h): the cheapest table per communication step at
     // the usual tolerances, and FSAL, so a step costs 3 new evaluations.
     check(ERKStepSetTableNum(erk, ARKODE_BOGACKI_SHAMPINE_4_2_3), "ERKStepSetTableNum");
+    check(ERKStepSetMaxNumSteps(erk, max_steps_), "ERKStepSetMaxNumSteps");
     if (settings.max_step > 0.0) check(ERKStepSetMaxStep(erk, settings.max_step), "ERKStepSetMaxStep");
   }
 
@@ -36,36 +43,17 @@ class ErkStepper final : public Stepper {
     messages_.clear();
     StepOutcome outcome;
 
-    int flag = ARK_SUCCESS;
-    if (restart) {
-      // ReInit, not ERKStepReset: Reset keeps the step counter, and whether it is zero sets
-      // the growth limit of the step after the first; after ReInit nothing is left to depend
-      // on but (t, x, hint).
-      std::copy(x, x + n, y);
-      flag = ERKStepReInit(erk, sundials_rhs, t, y_.get());
-      if (flag == ARK_SUCCESS) flag = ERKStepSetInitStep(erk, step_hint);
-    }
+    if (restart) std::copy(x, x + n, y);
     const SolverCounters before = restart ? SolverCounters{} : read_counters();
-    if (flag == ARK_SUCCESS) flag = ERKStepSetStopTime(erk, t_out);
-    double t_reached = t;
-    // One step per call: when a step fails, ARKODE 6.4 returns the time of the failing stage
-    // with the state of the last completed step, so the time that belongs to the state is
-    // the one of the last call that succeeded. ARK_SUCCESS here: a step, t_out not reached.
-    for (long steps = 0; flag == ARK_SUCCESS; ++steps) {
-      if (steps == max_steps_) {
-        flag = ARK_TOO_MUCH_WORK;
-        messages_.last_error.set("ERKStep: %ld steps taken before reaching t_out", max_steps_);
-        break;
-      }
-      double t_step = t_reached;
-      flag = ERKStepEvolve(erk, t_out, y_.get(), &t_step, ARK_ONE_STEP);
-      if (flag >= 0) t_reached = t_step;
-    }
+    const ArkodeEnd end = arkode_evolve(kCalls, erk, y_.get(), t, t_out, step_hint, restart,
+                                        max_steps_, start_, messages_.last_error);
+    const int flag = end.flag;
+    const double t_reached = end.t_reached;
     std::copy(y, y + n, x);
     outcome.t_reached = t_reached;
     add_counter_deltas(before, read_counters(), outcome);
     outcome.warnings = messages_.warnings;
-    // The step the controller proposes after the last one (the one cut short at t_out).
+    // The controller's proposal after the last step (see arkode_evolve.h).
     ERKStepGetCurrentStep(erk, &outcome.next_step_hint);
 
     if (flag < 0) {
@@ -110,6 +98,7 @@ class ErkStepper final : public Stepper {
   SundialsContext context_;
   RhsAdapter& rhs_;
   long max_steps_;
+  std::vector<double> start_;  // x at the start of a restarted advance, for a replay
   SolverMessages messages_;
   NVectorHandle y_;
   SolverMemory memory_;

@@ -133,10 +133,12 @@ struct Snapshot {
 /// MEASUREMENT_TABLE
 ///
 /// Every SUNDIALS object is created in the constructor, with its own SUNContext: no global
-/// state, so integrators may run in parallel threads (one thread per integrator). advance()
-/// writes nothing to stdout or stderr (SUNDIALS' messages go into the AdvanceResult) and,
-/// after the first advance() of a method (ARKODE allocates its stage vectors on its first
-/// step), allocates no memory on success.
+/// state, so integrators may run in parallel threads (one thread per integrator). The
+/// constructor also runs the solver once on dx/dt = 0, because ARKODE allocates its stage
+/// vectors on its first step and CVODE its saved Jacobian on its first Newton setup; the
+/// Newton Jacobians are built by RhsAdapter's own differences, because SUNDIALS' clone a
+/// vector at every build. So advance() allocates no memory unless it fails (the message
+/// string), and writes nothing to stdout or stderr (SUNDIALS' messages go into the result).
 class Integrator {
  public:
   /// Throws std::invalid_argument if settings.validate() fails, x0 is not of system.size() or
@@ -177,7 +179,8 @@ class Integrator {
   const Settings& settings() const { return settings_; }
   const Statistics& statistics() const { return statistics_; }
   /// One line for a logSolver-style log category, e.g.
-  /// "cvode_bdf: 1000 advances (0 failed), 3120 steps, 25533 rhs, 1000 jac, 4 etf, 0 ncf".
+  /// "cvode_bdf: 1000 advances (0 failed, 1000 restarts), 4998 steps, 24819 rhs, 1000 jac,
+  /// 996 etf, 0 ncf, 0 warnings".
   std::string statistics_line() const;
 
  private:
