@@ -2,11 +2,14 @@
 // coupled pendulums) whose input torques jump at every communication point, as the arm's do.
 // Counters: rhs = right-hand side evaluations per communication step, steps = internal steps
 // per communication step, error = max |x - x_ref| after 1 s against a fine RK4 reference.
-// The wall-clock time includes the right-hand side; BM_Derivatives gives its cost alone, so
-// the wrapper's overhead per step is time - rhs * t(BM_Derivatives).
+// The time includes the right-hand side; BM_Derivatives gives its cost alone, and the
+// overhead/* rows measure the rest directly, on a system whose right-hand side costs nothing.
 //
 //   build-dir/tests/integrator/bench_integrator --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
+
+#include <arkode/arkode_erkstep.h>
+#include <nvector/nvector_serial.h>
 
 #include <cmath>
 #include <cstdio>
@@ -93,6 +96,74 @@ void advance_benchmark(benchmark::State& state, Settings settings, double wall_s
   state.counters["error"] = error_against_reference(settings, wall_stiffness, amplitude);
 }
 
+/// Seven uncoupled damped oscillators, x' = A x, for nothing but the wrapper's and the
+/// solver's own cost: its right-hand side takes a few nanoseconds.
+class CheapSystem : public OdeSystem {
+ public:
+  int size() const override { return 14; }
+  int derivatives(double, const Eigen::Ref<const Eigen::VectorXd>& x,
+                  Eigen::Ref<Eigen::VectorXd> xdot) override {
+    xdot.head(7) = x.tail(7);
+    xdot.tail(7) = -100.0 * x.head(7) - 0.5 * x.tail(7);
+    return 0;
+  }
+};
+
+// Time per 1 ms communication step with a negligible right-hand side: the overhead of the
+// restart, the solver's steps and this wrapper, per method at rtol 1e-6.
+void BM_Overhead(benchmark::State& state, Method method) {
+  CheapSystem system;
+  Settings settings;
+  settings.method = method;
+  settings.fixed_step = 1e-4;
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(14);
+  x0.head(7).setConstant(0.1);
+  Integrator integrator(system, settings, 0.0, x0);
+  long k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(integrator.advance(static_cast<double>(++k) * kCommunicationStep));
+  }
+  const double n = static_cast<double>(k);
+  state.counters["rhs"] = static_cast<double>(integrator.statistics().rhs_evaluations) / n;
+  state.counters["steps"] = static_cast<double>(integrator.statistics().steps) / n;
+}
+
+// The same communication step driven by ERKStep directly, restarted the same way, without
+// this wrapper: overhead/arkode_erk minus this is what the wrapper itself costs.
+void BM_RawErkStep(benchmark::State& state) {
+  CheapSystem system;
+  auto rhs = [](double, N_Vector x, N_Vector xdot, void* user_data) {
+    Eigen::Map<const Eigen::VectorXd> x_map(N_VGetArrayPointer(x), 14);
+    Eigen::Map<Eigen::VectorXd> xdot_map(N_VGetArrayPointer(xdot), 14);
+    return static_cast<CheapSystem*>(user_data)->derivatives(0.0, x_map, xdot_map);
+  };
+  SUNContext context = nullptr;
+  SUNContext_Create(nullptr, &context);
+  N_Vector y = N_VNew_Serial(14, context);
+  N_VConst(0.0, y);
+  for (int i = 0; i < 7; ++i) N_VGetArrayPointer(y)[i] = 0.1;
+  void* erk = ERKStepCreate(rhs, 0.0, y, context);
+  ERKStepSetUserData(erk, &system);
+  ERKStepSStolerances(erk, 1e-6, 1e-8);
+  ERKStepSetTableNum(erk, ARKODE_BOGACKI_SHAMPINE_4_2_3);
+  long k = 0;
+  double hint = 0.0;
+  for (auto _ : state) {
+    const double t = static_cast<double>(k) * kCommunicationStep;
+    const double t_out = static_cast<double>(++k) * kCommunicationStep;
+    ERKStepReInit(erk, rhs, t, y);
+    ERKStepSetInitStep(erk, hint);
+    ERKStepSetStopTime(erk, t_out);
+    double t_reached = t;
+    ERKStepEvolve(erk, t_out, y, &t_reached, ARK_NORMAL);
+    ERKStepGetCurrentStep(erk, &hint);
+  }
+  ERKStepFree(&erk);
+  N_VDestroy(y);
+  SUNContext_Free(&context);
+}
+BENCHMARK(BM_RawErkStep)->Unit(benchmark::kMicrosecond);
+
 void BM_Derivatives(benchmark::State& state) {
   PendulumChain chain(1e6, wall_damping(1e6));
   set_inputs(chain, 3, 20.0);
@@ -106,6 +177,10 @@ void BM_Derivatives(benchmark::State& state) {
 BENCHMARK(BM_Derivatives);
 
 void register_benchmarks() {
+  for (Method method : kAllMethods) {
+    const std::string name = "overhead/" + std::string(method_name(method));
+    benchmark::RegisterBenchmark(name.c_str(), BM_Overhead, method)->Unit(benchmark::kMicrosecond);
+  }
   struct Case {
     const char* name;
     double wall_stiffness;  // [rad/s^2 per rad]

@@ -28,8 +28,13 @@ class ErkStepper final : public Stepper {
     check(ERKStepSetUserData(erk, &rhs_), "ERKStepSetUserData");
     check(ERKStepSStolerances(erk, settings.relative_tolerance, settings.absolute_tolerance),
           "ERKStepSStolerances");
-    // Chosen on the benchmark (integrator.h): the cheapest table per communication step at
-    // the usual tolerances, and FSAL, so a step costs 3 new evaluations.
+    // Chosen on the benchmark (integrator.h). In free motion at rtol 1e-6, one step per
+    // millisecond whatever the table: Bogacki-Shampine 3(2) takes 4 evaluations (FSAL) with an
+    // error of 6e-7 after 1 s, the default Zonneveld 4(3) 6 (7e-10), Cash-Karp 4(5) and
+    // Dormand-Prince 5(4) 8 (5e-13). Against the walls Cash-Karp is the cheapest (22 against
+    // 29 for this one, 44 for Zonneveld; at rtol 1e-8 42 against 96), and at rtol 1e-8 it
+    // costs about what this one does. Free motion at the usual tolerance is the arm's common
+    // case, so this table; Cash-Karp is the one to switch to if stiff phases dominate.
     check(ERKStepSetTableNum(erk, ARKODE_BOGACKI_SHAMPINE_4_2_3), "ERKStepSetTableNum");
     check(ERKStepSetMaxNumSteps(erk, max_steps_), "ERKStepSetMaxNumSteps");
     if (settings.max_step > 0.0) check(ERKStepSetMaxStep(erk, settings.max_step), "ERKStepSetMaxStep");

@@ -106,8 +106,9 @@ struct Snapshot {
 /// - ERKStep's Bogacki-Shampine table is FSAL: the last stage of a step, f at its end with the
 ///   old inputs, would be reused as the first stage of the next. ERKStepReInit drops it, and
 ///   the first stage is evaluated with the new inputs (the one extra evaluation a jump needs).
-///   ReInit rather than ERKStepReset: Reset keeps the step counter, on which ARKODE's growth
-///   limit for the first step depends, and a restored integrator could not rebuild it.
+///   ReInit rather than ERKStepReset: Reset keeps the step counter, and whether it is zero
+///   sets ARKODE's growth limit for the step after the first; after ReInit nothing is left
+///   to depend on but (t, x, hint).
 /// - ARKStep (DIRK) is restarted with ARKStepReInit for the same reason; its Newton Jacobian
 ///   is rebuilt at every restart (n finite-difference evaluations unless the system provides
 ///   jacobian()).
@@ -118,8 +119,10 @@ struct Snapshot {
 /// The step hint is the first step of the next restart. CVODE restarts at order 1, so its
 /// hint is the step CVODE's controller chose after the first (order-1) step of the previous
 /// advance; the ARKODE methods keep their order, so theirs is the step their controller
-/// proposed after the last step. Both cost fewer evaluations than letting the solver estimate
-/// a first step every time (measured on the benchmark, e.g. CVODE BDF 25 against 26-40).
+/// proposed after the last step. Measured on the benchmark in free motion at rtol 1e-6: CVODE
+/// BDF takes 25 evaluations per step so, against 26 re-estimating a first step every time and
+/// 40 with its last step as the hint; ERKStep one step per millisecond, against two with its
+/// last step (the one cut short at t_out) as the hint.
 ///
 /// With Restart::on_input_change the caller says when inputs jumped (notify_input_change());
 /// in between the methods keep their history and their last stage, which is what the
@@ -127,10 +130,40 @@ struct Snapshot {
 /// advance of this integrator restart, so that the original and a restored copy continue
 /// identically (a save changes the trajectory within the tolerance, never its exactness).
 ///
-/// Measured cost per 1 ms communication step on a 14-state pendulum chain whose inputs jump at
-/// every step (tests/integrator/bench_integrator.cpp; the arm's right-hand side costs ~0.5 us
-/// where the chain's costs 0.04 us, so the arm pays rhs x 0.5 us on top of the overhead):
-/// MEASUREMENT_TABLE
+/// Measured per 1 ms communication step (tests/integrator/bench_integrator.cpp, medians of 3,
+/// CPU time on the shared 2-core machine): a 14-state chain of pendulums whose input torques
+/// jump at every step, free or pushed into overdamped joint-limit walls (1e6 /s^2, modes at
+/// -100 and -9900 /s); rtol = atol = 1e-6, fixed step 1e-4 s. rhs: evaluations per step
+/// (Jacobian columns included); us: time with this cheap rhs (0.04-0.09 us); error: max |x -
+/// x_ref| after 1 s; continued: the same without restarts (Restart::on_input_change, never
+/// notified), which prices the restart and shows what skipping it does across jumps.
+///
+///                 free motion                      | walls                            | no rhs
+///   method        rhs    us   error   continued    | rhs    us   error   continued    | us
+///   cvode_bdf     24.8  30.8  1.0e-2  12.0  4.0e-3 | 40.7  61.0  5.1e-4  30.9  1.1e-3 | 34.4
+///   cvode_adams   11.0   9.9  5.6e-3   7.7  9.0e-3 | 23.6  22.9  1.3e-4  22.1  2.9e-3 |  3.8
+///   arkode_erk     4.0   2.6  5.6e-7  12.0  3.2e-3 | 29.6  14.5  2.9e-5  43.4  4.9e-4 |  2.0
+///   arkode_dirk   31.0  17.7  6.8e-11 15.5  6.1e-7 | 86.1  64.6  7.8e-5  78.1  1.4e-5 | 18.0
+///   rk4           40     2.7  4.4e-13              | 40     2.6  8.8e-4              |  1.1
+///   euler         10     0.8  1.2e-2               | 10     0.8  5.4e-2              |  0.4
+///
+/// "no rhs": 14 states whose right-hand side costs nothing, so the time is the solver's and
+/// this wrapper's alone; ERKStep driven directly the same way takes 1.87 us against 1.93 us
+/// here, so the wrapper adds ~0.1 us and the rest is SUNDIALS (for BDF and DIRK mostly the
+/// dense LU and triangular solves of its SUNDlsMat routines). With the arm's ~0.5 us per
+/// evaluation, a free-motion step costs about 4 us with arkode_erk, 10 with cvode_adams, 21
+/// with rk4, 33 with arkode_dirk and 42 with cvode_bdf.
+///
+/// What the restart costs: CVODE restarts at order 1 and rebuilds its Jacobian (14 columns
+/// for BDF) every step, so it never leaves its start-up phase; its error control is local,
+/// and the 5 order-1 steps per millisecond add up to a global error far above rtol (1e-2 at
+/// rtol 1e-6 in free motion). ERKStep pays the first stage with the new inputs (it would be
+/// the FSAL copy otherwise) and nothing else: one step per millisecond either way, and
+/// continuing across the jumps is not cheaper but wrong (its error test sees the stale stage
+/// and shrinks the steps). ARKStep pays its Jacobian (14 of its 31 evaluations). So for this
+/// use (1 ms, inputs jumping) arkode_erk is the method of choice; cvode_bdf and arkode_dirk
+/// only pay off when the walls are stiff enough that an explicit step must be far below
+/// 1 ms, and Restart::on_input_change helps CVODE where inputs are held over many steps.
 ///
 /// Every SUNDIALS object is created in the constructor, with its own SUNContext: no global
 /// state, so integrators may run in parallel threads (one thread per integrator). The
