@@ -42,7 +42,8 @@ class CvodeStepper final : public Stepper {
     } else {
       // Adams is the non-stiff method (stiff phases are BDF's job), so its corrector is the
       // fixed-point iteration: no Jacobian, hence no n finite-difference evaluations at every
-      // restart. Measured against Newton on the benchmark, it took 2-5x fewer evaluations.
+      // restart. Measured against Newton on the benchmark: 1.5-5x fewer evaluations per step
+      // (free motion at rtol 1e-6: 11 against 25; against the walls: 24 against 37).
       nonlinear_solver_ = checked(
           NonlinearSolverHandle(SUNNonlinSol_FixedPoint(y_.get(), 0, context_.get())),
           "a fixed-point solver");
