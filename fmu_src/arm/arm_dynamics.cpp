@@ -10,7 +10,8 @@ ArmDynamics::ArmDynamics(physics::SerialChain chain)
       chain_(std::move(chain)),
       ws_(chain_),
       tau_total_(chain_.dof()),
-      qdd_(chain_.dof()) {}
+      qdd_(chain_.dof()),
+      xdot_(2 * chain_.dof()) {}
 
 int ArmDynamics::derivatives(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& x,
                              Eigen::Ref<Eigen::VectorXd> xdot) {
@@ -27,8 +28,7 @@ int ArmDynamics::derivatives(double /*t*/, const Eigen::Ref<const Eigen::VectorX
 
 double ArmDynamics::fastest_joint_rate(const Eigen::Ref<const Eigen::VectorXd>& x, int& joint) {
   const int n = chain_.dof();
-  Eigen::VectorXd xdot(2 * n);
-  derivatives(0.0, x, xdot);  // fills the articulated inertias ws_.D at x
+  derivatives(0.0, x, xdot_);  // fills the articulated inertias of ws_ at x
   double fastest = 0.0;
   joint = 0;
   for (int j = 0; j < n; ++j) {

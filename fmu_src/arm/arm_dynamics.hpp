@@ -56,6 +56,7 @@ class ArmDynamics final : public integrator::OdeSystem {
   physics::Workspace ws_;
   physics::VectorX tau_total_;
   physics::VectorX qdd_;
+  Eigen::VectorXd xdot_;  ///< scratch of fastest_joint_rate()
 };
 
 }  // namespace lwr::arm

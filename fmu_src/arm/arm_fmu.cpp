@@ -239,16 +239,15 @@ class ArmModel final : public fmu::Model {
   void compute_outputs() override {
     if (!dynamics_) return;  // before initialisation there is no robot yet: outputs keep their start
     apply_parameters();
-    Eigen::VectorXd x(2 * kJoints);
     if (started_) {
-      x = integrator_->state();
-    } else {
-      for (int j = 0; j < kJoints; ++j) {
-        x[j] = values_.q[j];
-        x[kJoints + j] = values_.qd[j];
-      }
+      write_outputs(integrator_->state());
+      return;
     }
-    write_outputs(x);
+    for (int j = 0; j < kJoints; ++j) {
+      start_state_[j] = values_.q[j];
+      start_state_[kJoints + j] = values_.qd[j];
+    }
+    write_outputs(start_state_);
   }
 
   StepResult do_step(double t, double h) override {
@@ -410,7 +409,7 @@ class ArmModel final : public fmu::Model {
     chain.gravity = physics::Vec3(v.gravity[0], v.gravity[1], v.gravity[2]);
   }
 
-  void write_outputs(const Eigen::VectorXd& x) {
+  void write_outputs(const Eigen::Ref<const Eigen::VectorXd>& x) {
     Values& v = values_;
     const EnergyFlows e = dynamics_->energy_flows(x);  // runs forward kinematics at x
     const physics::SerialChain& chain = dynamics_->chain();
@@ -454,6 +453,7 @@ class ArmModel final : public fmu::Model {
   std::string loaded_description_;
   std::array<double, 4> payload_loaded_{};
   std::unique_ptr<integrator::Integrator> integrator_;
+  Eigen::Matrix<double, 2 * kJoints, 1> start_state_;  ///< (q, qd) before initialisation
   mutable integrator::Snapshot snapshot_;  ///< reused by save_state, so saving does not allocate per call
 };
 
