@@ -126,6 +126,22 @@ TEST_P(EveryMethod, AdvancingToTheCurrentTimeDoesNothing) {
   EXPECT_EQ(integrator.statistics().advances, 0);
 }
 
+// A master may ask for an interval at the resolution of the time variable (one ulp at
+// t = 1000 s is 1.1e-13 s): the methods must take it, and then go on as before.
+TEST_P(EveryMethod, TakesIntervalsOfOneUlp) {
+  HarmonicOscillator oscillator(kOmega);
+  Integrator integrator(oscillator, settings_for(GetParam(), 1e-6), 1000.0, Eigen::Vector2d(1, 0));
+  ASSERT_TRUE(integrator.advance(1000.001).ok());
+  const double t_out = std::nextafter(1000.001, 2000.0);
+  const AdvanceResult tiny = integrator.advance(t_out);
+  EXPECT_TRUE(tiny.ok()) << tiny.message;
+  EXPECT_EQ(integrator.time(), t_out);
+  const AdvanceResult next = integrator.advance(1000.002);
+  EXPECT_TRUE(next.ok()) << next.message;
+  const Eigen::Vector2d exact = oscillator.exact(Eigen::Vector2d(1, 0), 1000.002 - 1000.0);
+  EXPECT_LT((integrator.state() - exact).cwiseAbs().maxCoeff(), 1e-5);
+}
+
 TEST_P(EveryMethod, StatisticsAddUpTheAdvances) {
   HarmonicOscillator oscillator(kOmega);
   Integrator integrator(oscillator, settings_for(GetParam(), 1e-6), 0.0, Eigen::Vector2d(1, 0));

@@ -225,6 +225,11 @@ AdvanceResult Integrator::advance(double t_out) {
     outcome.t_reached = t_;
     x_ = x_start_;
     engine_->message.set("%s", error.what());
+  } catch (...) {
+    outcome.failure = Failure::solver_error;
+    outcome.t_reached = t_;
+    x_ = x_start_;
+    engine_->message.set("unknown exception");
   }
   if (!x_.allFinite()) {
     // Only reachable if a solver accepted a step that overflowed; the start is the last state

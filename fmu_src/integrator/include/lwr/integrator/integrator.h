@@ -27,13 +27,16 @@ enum class Restart : int {
 
 /// How an Integrator integrates. validate() says what is wrong with a bad one.
 struct Settings {
-  Method method = Method::cvode_bdf;
+  /// ERKStep by default: the cheapest and most accurate method per 1 ms step when inputs jump
+  /// at every step and nothing is stiff (see the table at Integrator).
+  Method method = Method::arkode_erk;
   /// Relative tolerance of the local error (adaptive methods) [-].
   double relative_tolerance = 1e-6;
   /// Absolute tolerance of the local error, in the units of the states (adaptive methods).
   double absolute_tolerance = 1e-8;
-  /// Step of the fixed-step methods [s]. An advance over dt takes ceil(dt / fixed_step) equal
-  /// steps, so it ends exactly on the communication point.
+  /// Step of the fixed-step methods [s]. An advance over dt takes the fewest equal steps no
+  /// longer than this (give or take 1e-6 of it, so that the roundoff in dt adds no step), and
+  /// so ends exactly on the communication point.
   double fixed_step = 1e-4;
   /// Most internal steps one advance() may take before it fails (every method).
   long max_steps_per_advance = 10000;
@@ -184,7 +187,8 @@ class Integrator {
   Integrator& operator=(const Integrator&) = delete;
 
   /// Integrates from time() to exactly t_out [s]. The system is never evaluated after t_out.
-  /// Never throws; on failure the state is that of result.time_reached and stays finite.
+  /// Never throws; on failure the state is that of result.time_reached and stays finite. (A
+  /// failing ARKODE advance is replayed step by step to find that time, so it costs twice.)
   AdvanceResult advance(double t_out);
 
   /// The right-hand side may have jumped at the current time (an input changed): the next
