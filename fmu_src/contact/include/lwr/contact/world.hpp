@@ -1,0 +1,89 @@
+// The contact world: the scene's bodies in their current poses and twists, every pair of
+// shapes that may touch, and the contact wrench on each body. Stateless: the wrenches depend
+// on the present poses and twists only (the contact law has no memory), so this is a function
+// evaluated once per communication step.
+//
+// Each body's pose and twist are those of its centre-of-mass frame C (the arm FMU's link[k]
+// outputs), and its wrench is returned about its CoM in C (the arm FMU's link[k] inputs).
+// Obstacles do not move. Pairs skipped: obstacle-obstacle, and the scene's ignored pairs
+// (adjacent robot links among them).
+#pragma once
+
+#include <vector>
+
+#include "lwr/contact/collide.hpp"
+#include "lwr/contact/contact_law.hpp"
+#include "lwr/contact/scene.hpp"
+#include "lwr/physics/screw.hpp"
+
+namespace lwr::contact {
+
+/// The motion of one body as the arm FMU outputs it.
+struct BodyMotion {
+  Pose X_WC;                 ///< pose of the CoM frame C in the world frame W
+  Vec3 w_C = Vec3::Zero();   ///< angular velocity, in C [rad/s]
+  Vec3 v_C = Vec3::Zero();   ///< velocity of the CoM, in C [m/s]
+};
+
+/// What the contacts do to one body.
+struct BodyContacts {
+  physics::Wrench W_C;        ///< moment about the CoM [N.m] and force [N], in C
+  int contacts = 0;           ///< contact points on this body
+  double max_depth = 0.0;     ///< deepest of them [m]
+  double normal_force = 0.0;  ///< sum of their normal forces [N]
+};
+
+/// One contact point, for diagnostics and tests.
+struct ContactRecord {
+  int body_a = 0;          ///< body index of A, or 0 when A is an obstacle
+  int obstacle_a = -1;     ///< obstacle position when A is an obstacle
+  int body_b = 0;          ///< body index of B
+  ContactPoint point;
+  ContactForce force;
+};
+
+class World {
+ public:
+  explicit World(Scene scene);
+
+  /// Evaluates every contact for the given motions, one per body slot (slot k at [k-1]).
+  /// Slots without a body in the scene are not read.
+  void evaluate(const std::vector<BodyMotion>& motions, const ContactLaw& law);
+
+  const Scene& scene() const { return scene_; }
+  /// Per body slot (slot k at [k-1]); zero for empty slots.
+  const std::vector<BodyContacts>& bodies() const { return bodies_; }
+  const std::vector<ContactRecord>& contacts() const { return contacts_; }
+  double max_depth() const { return max_depth_; }
+  double total_normal_force() const { return total_normal_force_; }
+  /// Energy stored in the contacts' springs [J].
+  double elastic_energy() const { return elastic_energy_; }
+  /// Power the contacts dissipate (damping, friction) [W], >= 0.
+  double dissipated_power() const { return dissipated_power_; }
+  /// Number of shape pairs that are checked.
+  std::size_t pair_count() const { return pairs_.size(); }
+
+ private:
+  struct Pair {
+    int body_a;          ///< 0 when A is an obstacle
+    int obstacle_a;      ///< -1 when A is a body
+    std::size_t shape_a;
+    int body_b;
+    std::size_t shape_b;
+  };
+
+  Scene scene_;
+  std::vector<const SceneBody*> body_of_slot_;  ///< null for empty slots
+  std::vector<Pair> pairs_;
+  std::vector<BodyContacts> bodies_;
+  std::vector<ContactRecord> contacts_;
+  std::vector<ContactPoint> scratch_;
+  std::vector<Pose> X_WS_;        ///< per body slot, the world poses of its shapes (flattened)
+  std::vector<std::size_t> first_shape_;  ///< per body slot, its first entry in X_WS_
+  double max_depth_ = 0.0;
+  double total_normal_force_ = 0.0;
+  double elastic_energy_ = 0.0;
+  double dissipated_power_ = 0.0;
+};
+
+}  // namespace lwr::contact

@@ -1,0 +1,119 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "lwr/contact/collide.hpp"
+#include "lwr/contact/distance.hpp"
+
+namespace lwr::contact {
+namespace {
+
+Pose at(const Vec3& p) { return Pose{Mat3::Identity(), p}; }
+Pose rotated(const Vec3& axis, double angle, const Vec3& p) { return Pose{physics::rotation_about(axis.normalized(), angle), p}; }
+
+/// The floor z = 0 with its normal +z.
+const Pose kFloor = Pose::Identity();
+
+std::vector<ContactPoint> on_floor(const Shape& s, const Pose& X_WS) {
+  std::vector<ContactPoint> out;
+  collide(Shape::plane(), kFloor, s, X_WS, out);
+  return out;
+}
+
+TEST(PlaneContacts, SphereTouchesAtItsLowestPoint) {
+  const auto c = on_floor(Shape::sphere(0.1), at(Vec3(0.3, 0.4, 0.097)));
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].depth, 0.003, 1e-15);
+  EXPECT_EQ(c[0].normal_W, Vec3::UnitZ());
+  EXPECT_TRUE(c[0].point_W.isApprox(Vec3(0.3, 0.4, -0.0015)));  // midway between the surfaces
+  EXPECT_TRUE(on_floor(Shape::sphere(0.1), at(Vec3(0, 0, 0.1001))).empty());
+}
+
+TEST(PlaneContacts, BoxFlatOnThePlaneRestsOnFourCorners) {
+  const auto c = on_floor(Shape::box(Vec3(0.2, 0.4, 0.1)), at(Vec3(1, 2, 0.049)));
+  ASSERT_EQ(c.size(), 4u);
+  Vec3 centre = Vec3::Zero();
+  for (const auto& p : c) {
+    EXPECT_NEAR(p.depth, 0.001, 1e-12);
+    centre += p.point_W / 4.0;
+  }
+  EXPECT_TRUE(centre.isApprox(Vec3(1, 2, -0.0005), 1e-12));  // a symmetric support: no moment
+}
+
+TEST(PlaneContacts, TiltedBoxTouchesWithItsLowestCorner) {
+  const Pose X = rotated(Vec3(1, 1, 0), 0.3, Vec3(0, 0, 0.1));
+  const Shape box = Shape::box(Vec3(0.2, 0.2, 0.2));
+  const auto c = on_floor(box, X);
+  ASSERT_EQ(c.size(), 1u);
+  const Proximity exact = signed_distance(Shape::box(Vec3(10, 10, 1)), at(Vec3(0, 0, -0.5)), box, X);
+  EXPECT_NEAR(c[0].depth, -exact.distance, 1e-9);
+}
+
+TEST(PlaneContacts, CapsuleLyingDownTouchesAtBothEnds) {
+  const auto c = on_floor(Shape::capsule(0.05, 0.4), rotated(Vec3::UnitY(), M_PI / 2, Vec3(0, 0, 0.048)));
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_NEAR(c[0].depth, 0.002, 1e-12);
+  EXPECT_NEAR(c[1].depth, 0.002, 1e-12);
+  EXPECT_NEAR(std::abs(c[0].point_W.x() - c[1].point_W.x()), 0.4, 1e-12);
+}
+
+TEST(PlaneContacts, CylinderOnItsSideTouchesOnceOnEachRim) {
+  const auto c = on_floor(Shape::cylinder(0.07, 0.2), rotated(Vec3::UnitX(), M_PI / 2, Vec3(0, 0, 0.069)));
+  ASSERT_EQ(c.size(), 2u);
+  for (const auto& p : c) EXPECT_NEAR(p.depth, 0.001, 1e-12);
+  EXPECT_NEAR(std::abs(c[0].point_W.y() - c[1].point_W.y()), 0.2, 1e-12);
+}
+
+TEST(PlaneContacts, CylinderStandingOnACapIsATripod) {
+  const auto c = on_floor(Shape::cylinder(0.07, 0.2), at(Vec3(0.5, 0, 0.099)));
+  ASSERT_EQ(c.size(), 3u);
+  Vec3 centre = Vec3::Zero();
+  for (const auto& p : c) {
+    EXPECT_NEAR(p.depth, 0.001, 1e-12);
+    EXPECT_NEAR((p.point_W - Vec3(0.5, 0, p.point_W.z())).norm(), 0.07, 1e-12);
+    centre += p.point_W / 3.0;
+  }
+  EXPECT_NEAR(centre.x(), 0.5, 1e-12);
+  EXPECT_NEAR(centre.y(), 0.0, 1e-12);
+}
+
+TEST(PlaneContacts, TiltedCylinderTouchesWithItsDeepestRimPoint) {
+  const Shape cylinder = Shape::cylinder(0.07, 0.2);
+  const Pose X = rotated(Vec3(1, 2, 0), 0.4, Vec3(0, 0, 0.1));
+  const auto c = on_floor(cylinder, X);
+  ASSERT_FALSE(c.empty());
+  double deepest = 0;
+  for (const auto& p : c) deepest = std::max(deepest, p.depth);
+  const Proximity exact = signed_distance(Shape::box(Vec3(10, 10, 1)), at(Vec3(0, 0, -0.5)), cylinder, X);
+  EXPECT_NEAR(deepest, -exact.distance, 1e-9);
+}
+
+TEST(PlaneContacts, APlaneOfAnyOrientation) {
+  // A wall x = 1 facing -x, and a sphere 0.01 m into it.
+  const Pose wall{Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), -Vec3::UnitX()).toRotationMatrix(), Vec3(1, 0, 0)};
+  std::vector<ContactPoint> c;
+  collide(Shape::plane(), wall, Shape::sphere(0.1), at(Vec3(0.91, 5, 5)), c);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].depth, 0.01, 1e-12);
+  EXPECT_TRUE(c[0].normal_W.isApprox(-Vec3::UnitX()));
+}
+
+TEST(Collide, ConvexPairsGiveTheirDeepestPointMidway) {
+  std::vector<ContactPoint> c;
+  collide(Shape::sphere(0.1), at(Vec3::Zero()), Shape::sphere(0.1), at(Vec3(0.19, 0, 0)), c);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].depth, 0.01, 1e-15);
+  EXPECT_TRUE(c[0].point_W.isApprox(Vec3(0.095, 0, 0)));
+  c.clear();
+  collide(Shape::sphere(0.1), at(Vec3::Zero()), Shape::sphere(0.1), at(Vec3(0.21, 0, 0)), c);
+  EXPECT_TRUE(c.empty());
+}
+
+TEST(Collide, PlaneMustComeFirst) {
+  std::vector<ContactPoint> c;
+  EXPECT_THROW(collide(Shape::sphere(0.1), Pose::Identity(), Shape::plane(), Pose::Identity(), c), std::invalid_argument);
+  EXPECT_THROW(collide(Shape::plane(), Pose::Identity(), Shape::plane(), Pose::Identity(), c), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lwr::contact
