@@ -80,7 +80,7 @@
       <Enumeration>
         <Item name="cvode_bdf" value="0" description="CVODE BDF, variable order 1-5, dense Newton (stiff)"/>
         <Item name="cvode_adams" value="1" description="CVODE Adams-Moulton, variable order (non-stiff)"/>
-        <Item name="arkode_erk" value="2" description="ARKODE adaptive explicit Runge-Kutta (Bogacki-Shampine 3(2))"/>
+        <Item name="arkode_erk" value="2" description="ARKODE adaptive explicit Runge-Kutta (Cash-Karp 4(5))"/>
         <Item name="arkode_dirk" value="3" description="ARKODE adaptive diagonally implicit Runge-Kutta, dense Newton"/>
         <Item name="rk4" value="4" description="classical Runge-Kutta 4, fixed step (as in the 2017 report)"/>
         <Item name="euler" value="5" description="explicit Euler, fixed step (as in the 2017 report)"/>

@@ -485,7 +485,7 @@ fmu::ModelInfo model_info() {
     switch (m) {
       case Method::cvode_bdf: text = "CVODE BDF, variable order 1-5, dense Newton (stiff)"; break;
       case Method::cvode_adams: text = "CVODE Adams-Moulton, variable order (non-stiff)"; break;
-      case Method::arkode_erk: text = "ARKODE adaptive explicit Runge-Kutta (Bogacki-Shampine 3(2))"; break;
+      case Method::arkode_erk: text = "ARKODE adaptive explicit Runge-Kutta (Cash-Karp 4(5))"; break;
       case Method::arkode_dirk: text = "ARKODE adaptive diagonally implicit Runge-Kutta, dense Newton"; break;
       case Method::rk4: text = "classical Runge-Kutta 4, fixed step (as in the 2017 report)"; break;
       case Method::euler: text = "explicit Euler, fixed step (as in the 2017 report)"; break;

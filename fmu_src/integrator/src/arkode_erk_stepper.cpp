@@ -1,4 +1,4 @@
-// ARKODE ERKStep, adaptive explicit Runge-Kutta with the Bogacki-Shampine 3(2) table. A restart
+// ARKODE ERKStep, adaptive explicit Runge-Kutta with the Cash-Karp 4(5) table. A restart
 // is an ERKStepReInit (arkode_evolve.h), which also drops the last stage FSAL would reuse.
 #include <arkode/arkode_erkstep.h>
 
@@ -28,14 +28,14 @@ class ErkStepper final : public Stepper {
     check(ERKStepSetUserData(erk, &rhs_), "ERKStepSetUserData");
     check(ERKStepSStolerances(erk, settings.relative_tolerance, settings.absolute_tolerance),
           "ERKStepSStolerances");
-    // Chosen on the benchmark (integrator.h). In free motion at rtol 1e-6, one step per
-    // millisecond whatever the table: Bogacki-Shampine 3(2) takes 4 evaluations (FSAL) with an
-    // error of 6e-7 after 1 s, the default Zonneveld 4(3) 6 (7e-10), Cash-Karp 4(5) and
-    // Dormand-Prince 5(4) 8 (5e-13). Against the walls Cash-Karp is the cheapest (22 against
-    // 29 for this one, 44 for Zonneveld; at rtol 1e-8 42 against 96), and at rtol 1e-8 it
-    // costs about what this one does. Free motion at the usual tolerance is the arm's common
-    // case, so this table; Cash-Karp is the one to switch to if stiff phases dominate.
-    check(ERKStepSetTableNum(erk, ARKODE_BOGACKI_SHAMPINE_4_2_3), "ERKStepSetTableNum");
+    // Cash-Karp 4(5), chosen on the arm FMU's benchmark (tests/bench/bench_arm_fmu, benchmark
+    // settings, 1 ms steps). On the report's motion 2, limits on, at rtol 1e-6 it takes 10.8
+    // evaluations per step and ends 1.8e-6 rad from the reference, where Bogacki-Shampine 3(2)
+    // takes 12.3 and ends 8.8e-6 away (Dormand-Prince 12.5 and 1.3e-5, Zonneveld 18.7 and
+    // 1e-7); at rtol 1e-8 11.7 against 20.6. In free motion (10 N.m, no limits) Bogacki-Shampine
+    // is cheaper per step (5.3 against 8.2) but ends 2.4e-7 away, Cash-Karp 6e-12: per unit of
+    // accuracy Cash-Karp wins there too. Not FSAL: every step evaluates all six stages.
+    check(ERKStepSetTableNum(erk, ARKODE_CASH_KARP_6_4_5), "ERKStepSetTableNum");
     check(ERKStepSetMaxNumSteps(erk, max_steps_), "ERKStepSetMaxNumSteps");
     if (settings.max_step > 0.0) check(ERKStepSetMaxStep(erk, settings.max_step), "ERKStepSetMaxStep");
   }

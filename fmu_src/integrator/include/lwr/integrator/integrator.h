@@ -106,9 +106,9 @@ struct Snapshot {
 /// - CVODE (BDF, Adams) keeps a Nordsieck history of past steps, which across a jump describes
 ///   the old right-hand side; CVODE's documented remedy is CVodeReInit at the discontinuity,
 ///   after which it starts again at order 1.
-/// - ERKStep's Bogacki-Shampine table is FSAL: the last stage of a step, f at its end with the
-///   old inputs, would be reused as the first stage of the next. ERKStepReInit drops it, and
-///   the first stage is evaluated with the new inputs (the one extra evaluation a jump needs).
+/// - ERKStep keeps f at the end of the last step (the first stage of the next one, and all of
+///   it for an FSAL table) computed with the old inputs. ERKStepReInit drops it, and the first
+///   stage is evaluated with the new inputs.
 ///   ReInit rather than ERKStepReset: Reset keeps the step counter, and whether it is zero
 ///   sets ARKODE's growth limit for the step after the first; after ReInit nothing is left
 ///   to depend on but (t, x, hint).

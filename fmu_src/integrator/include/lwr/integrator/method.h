@@ -12,7 +12,7 @@ namespace lwr::integrator {
 enum class Method : int {
   cvode_bdf = 0,    ///< CVODE BDF, orders 1..5, dense Newton. For stiff phases (joint-limit walls).
   cvode_adams = 1,  ///< CVODE Adams-Moulton, orders 1..12, fixed-point iteration. Non-stiff.
-  arkode_erk = 2,   ///< ARKODE ERKStep, adaptive explicit Runge-Kutta, Bogacki-Shampine 3(2).
+  arkode_erk = 2,   ///< ARKODE ERKStep, adaptive explicit Runge-Kutta, Cash-Karp 4(5).
   arkode_dirk = 3,  ///< ARKODE ARKStep, adaptive L-stable ESDIRK ARK4(3)6L[2]SA, dense Newton.
   rk4 = 4,          ///< Classical fixed-step Runge-Kutta, order 4.
   euler = 5,        ///< Fixed-step explicit (forward) Euler, order 1.
