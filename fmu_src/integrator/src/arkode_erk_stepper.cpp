@@ -36,6 +36,11 @@ class ErkStepper final : public Stepper {
     // is cheaper per step (5.3 against 8.2) but ends 2.4e-7 away, Cash-Karp 6e-12: per unit of
     // accuracy Cash-Karp wins there too. Not FSAL: every step evaluates all six stages.
     check(ERKStepSetTableNum(erk, ARKODE_CASH_KARP_6_4_5), "ERKStepSetTableNum");
+    // Linear dense output: every advance ends exactly on its stop time, so the interpolant is
+    // never evaluated, but the default cubic Hermite one costs a right-hand side at the end of
+    // every step of a non-FSAL table (13.97 against 12.97 per step on motion 2, results
+    // bit-identical).
+    check(ERKStepSetInterpolantDegree(erk, 1), "ERKStepSetInterpolantDegree");
     check(ERKStepSetMaxNumSteps(erk, max_steps_), "ERKStepSetMaxNumSteps");
     if (settings.max_step > 0.0) check(ERKStepSetMaxStep(erk, settings.max_step), "ERKStepSetMaxStep");
   }
