@@ -1,0 +1,411 @@
+#!/usr/bin/python3
+"""Validates the arm FMU against a recording: open-loop predictions of the joint angles.
+
+    validate_fmu.py [options] [RECORDING.csv]
+
+Over windows of the recording (one starting every --spacing seconds), the FMU starts from the
+measured state (q, qd at a sample), is fed the measured torques, and runs open loop; its
+angles after each horizon (0.1, 0.25, 0.5 s by default) are compared with the measured ones.
+Reported per joint and horizon: the median and the 95th percentile of |q_predicted - q_measured|
+over the windows, for each friction configuration:
+  urdf        the robot description's <dynamics damping, friction> (viscous, Coulomb)
+  identified  resources/identified/lwr4plus_friction.json, and the measured torques minus the
+              identified sensor offsets (the offset belongs to the sensor, not to the joint)
+  fmu_default the FMU's own default parameters (nothing set)
+and, as a yardstick, 'hold': the prediction that the arm does not move at all.
+
+Inputs: the FMU holds its inputs over a communication step (--step, 1 ms); each step gets the
+measured torque linearly interpolated at the step's midpoint, which makes the held torque's
+integral over the step exact to second order. Measured angles at the horizons are linearly
+interpolated between samples (error below 1e-5 rad at 200 Hz for this slow motion).
+"""
+
+import argparse
+import json
+import math
+import os
+import signal
+import sys
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import identify_friction  # noqa: E402
+import lwr_data  # noqa: E402
+import lwr_dynamics  # noqa: E402
+import lwr_fmu  # noqa: E402
+
+CONFIGURATIONS = ("urdf", "identified", "fmu_default")
+DEFAULT_HORIZONS = (0.1, 0.25, 0.5)  # [s]
+
+
+@dataclass
+class Configuration:
+    """What the FMU is told besides the start state: parameters, and the torque offset that is
+    taken off the measured torques before they are fed to it."""
+    name: str
+    parameters: dict           # FMU variable name -> value
+    offset: np.ndarray         # [N m] per joint
+
+
+@dataclass
+class WindowResult:
+    t0: float                  # [s] start of the window (a sample time)
+    errors: np.ndarray         # (horizons, joints) |q_predicted - q_measured| [rad]; NaN if it failed
+    trajectory_t: np.ndarray   # [s] times of the stored prediction (every 10 ms)
+    trajectory_q: np.ndarray   # (times, joints) predicted angles [rad]
+    failure: str = ""
+
+
+@dataclass
+class Validation:
+    configuration: str
+    horizons: tuple
+    windows: list = field(default_factory=list)
+
+    def errors(self):
+        """(windows, horizons, joints) absolute errors of the windows that ran [rad]."""
+        ok = [w.errors for w in self.windows if not w.failure]
+        return np.array(ok) if ok else np.zeros((0, len(self.horizons), 0))
+
+    def failures(self):
+        return [w for w in self.windows if w.failure]
+
+    def median(self):
+        return np.median(self.errors(), axis=0)
+
+    def percentile95(self):
+        return np.percentile(self.errors(), 95.0, axis=0)
+
+
+def friction_parameters(viscous, coulomb, velocity_scale):
+    p = {f"damping[{j + 1}]": float(v) for j, v in enumerate(viscous)}
+    p.update({f"coulomb[{j + 1}]": float(c) for j, c in enumerate(coulomb)})
+    p["coulomb_velocity_scale"] = float(velocity_scale)
+    return p
+
+
+def make_configuration(name, chain, identified_path, velocity_scale):
+    """A Configuration by name (see the module's documentation)."""
+    if name == "urdf":
+        return Configuration(name, friction_parameters([j.damping for j in chain.joints], [j.friction for j in chain.joints],
+                                                       velocity_scale), np.zeros(chain.dof))
+    if name == "identified":
+        with open(identified_path) as f:
+            d = json.load(f)
+        try:
+            viscous, coulomb = d["viscous_N_m_s_per_rad"], d["coulomb_N_m"]
+            offset, scale = d["offset_N_m"], d["velocity_scale_rad_per_s"]
+        except KeyError as e:
+            raise ValueError(f"{identified_path}: no {e} (write it with scripts/identify_friction.py --output)") from None
+        if not (len(viscous) == len(coulomb) == len(offset) == chain.dof):
+            raise ValueError(f"{identified_path}: parameters for {len(viscous)} joints, the robot has {chain.dof}")
+        return Configuration(name, friction_parameters(viscous, coulomb, scale), np.array(offset, dtype=float))
+    if name == "fmu_default":
+        return Configuration(name, {}, np.zeros(chain.dof))
+    raise ValueError(f"unknown configuration '{name}' (one of {', '.join(CONFIGURATIONS)})")
+
+
+def window_starts(recording, spacing, longest_horizon, start=None, stop=None):
+    """Sample indices where windows start: the first sample at or after each multiple of
+    `spacing` from `start`, while the window ends inside the recording (and starts before `stop`)."""
+    t = recording.t
+    first = t[0] if start is None else max(start, t[0])
+    last = t[-1] - longest_horizon
+    if stop is not None:
+        last = min(last, stop)
+    starts = []
+    k = 0
+    while True:
+        wanted = first + k * spacing
+        if wanted > last + 1e-12:
+            break
+        i = int(np.searchsorted(t, wanted - 1e-12))
+        if i < len(t) and t[i] <= last + 1e-12 and (not starts or i != starts[-1]):
+            starts.append(i)
+        k += 1
+    return starts
+
+
+def interpolate(t, values, times):
+    """Linear interpolation of each column of values (samples at t) at the given times."""
+    return np.column_stack([np.interp(times, t, values[:, j]) for j in range(values.shape[1])])
+
+
+def run_window(fmu, recording, i0, configuration, horizons, step, solver, tolerance):
+    """One open-loop prediction from sample i0. Returns a WindowResult."""
+    joints = recording.joints
+    t0 = float(recording.t[i0])
+    steps_at = [int(round(h / step)) for h in horizons]
+    n_steps = max(steps_at)
+    reals = dict(configuration.parameters)
+    for j in range(joints):
+        reals[f"q[{j + 1}]"] = float(recording.q[i0, j])
+        reals[f"qd[{j + 1}]"] = float(recording.qd[i0, j])
+    midpoints = t0 + (np.arange(n_steps) + 0.5) * step
+    tau = interpolate(recording.t, recording.tau, midpoints) - configuration.offset
+    tau_refs = fmu.refs([f"tau[{j + 1}]" for j in range(joints)])
+    q_refs = fmu.refs([f"q[{j + 1}]" for j in range(joints)])
+    keep_every = max(1, int(round(0.01 / step)))
+    traj_t, traj_q = [t0], [recording.q[i0].copy()]
+    predicted = {}
+    failure = ""
+    try:
+        fmu.start(t0, reals, {"solver": solver}, tolerance=tolerance)
+        for k in range(n_steps):
+            fmu.set_real(tau_refs, tau[k])
+            fmu.do_step(t0 + k * step, step)  # t_k from the counter, never accumulated
+            if (k + 1) % keep_every == 0 or (k + 1) in steps_at:
+                q = np.array(fmu.get_real(q_refs))
+                if (k + 1) % keep_every == 0:
+                    traj_t.append(t0 + (k + 1) * step)
+                    traj_q.append(q)
+                predicted[k + 1] = q
+    except lwr_fmu.FmuError as e:
+        failure = str(e)
+    errors = np.full((len(horizons), joints), np.nan)
+    if not failure:
+        for h_index, n in enumerate(steps_at):
+            measured = interpolate(recording.t, recording.q, [t0 + n * step])[0]
+            errors[h_index] = np.abs(predicted[n] - measured)
+    return WindowResult(t0=t0, errors=errors, trajectory_t=np.array(traj_t), trajectory_q=np.array(traj_q),
+                        failure=failure)
+
+
+def hold_baseline(recording, horizons, starts):
+    """The errors of the predictor that does nothing (q stays at its start value), as a
+    Validation: what a model that keeps the arm still would score."""
+    v = Validation("hold", tuple(horizons))
+    for i0 in starts:
+        t0 = float(recording.t[i0])
+        measured = interpolate(recording.t, recording.q, [t0 + h for h in horizons])
+        v.windows.append(WindowResult(t0=t0, errors=np.abs(measured - recording.q[i0]), trajectory_t=np.array([t0]),
+                                      trajectory_q=recording.q[i0:i0 + 1]))
+    return v
+
+
+def validate(fmu_path, recording, configurations, horizons=DEFAULT_HORIZONS, spacing=0.25, step=1e-3,
+             solver="cvode_bdf", tolerance=1e-6, start=None, stop=None, progress=None):
+    """Runs every window for every configuration. Returns {name: Validation}."""
+    starts = window_starts(recording, spacing, max(horizons), start, stop)
+    if not starts:
+        raise ValueError(f"{recording.name()}: no window of {max(horizons)} s fits between the given start and stop")
+    results = {}
+    with lwr_fmu.ArmFmu(fmu_path) as fmu:
+        for configuration in configurations:
+            v = Validation(configuration.name, tuple(horizons))
+            for i0 in starts:
+                v.windows.append(run_window(fmu, recording, i0, configuration, horizons, step, solver, tolerance))
+                if progress:
+                    progress(configuration.name, len(v.windows), len(starts))
+            results[configuration.name] = v
+    results["hold"] = hold_baseline(recording, horizons, starts)
+    return results
+
+
+def results_json(recording, results, settings):
+    out = {"recording": recording.name(), "recording_sha256": identify_friction.sha256(recording.path),
+           "settings": settings, "configurations": {}}
+    for name, v in results.items():
+        e = v.errors()
+        out["configurations"][name] = {
+            "windows": len(v.windows),
+            "failed_windows": [{"t0_s": w.t0, "reason": w.failure} for w in v.failures()],
+            "horizons_s": list(v.horizons),
+            "median_abs_error_rad": np.round(v.median(), 6).tolist() if len(e) else None,
+            "p95_abs_error_rad": np.round(v.percentile95(), 6).tolist() if len(e) else None,
+        }
+    return out
+
+
+def print_report(recording, results, out=sys.stdout):
+    for name, v in results.items():
+        e = v.errors()
+        print(f"\n{name}: {len(v.windows)} windows on {recording.name()}, {len(v.failures())} failed", file=out)
+        for w in v.failures()[:3]:
+            print(f"  failed at t0 = {w.t0:.3f} s: {w.failure}", file=out)
+        if not len(e):
+            continue
+        joints = e.shape[2]
+        print(f"  |q error| [deg], median / 95th percentile", file=out)
+        print(f"  {'horizon':<9}" + "".join(f"{'j' + str(j + 1):>10}{'':7}" for j in range(joints)), file=out)
+        med, p95 = np.degrees(v.median()), np.degrees(v.percentile95())
+        for h_index, h in enumerate(v.horizons):
+            print(f"  {h:<7.3g}s " + "".join(f"{med[h_index, j]:>9.3f}/{p95[h_index, j]:<7.3f}" for j in range(joints)),
+                  file=out)
+
+
+def plot_angles(recording, results, path, span=None):
+    """Measured angles with the predicted windows overlaid (one colour per configuration)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    colours = {"urdf": "tab:orange", "identified": "tab:blue", "fmu_default": "tab:green"}
+    joints = recording.joints
+    lo, hi = span if span else (recording.t[0], recording.t[-1])
+    sel = (recording.t >= lo) & (recording.t <= hi)
+    fig, axes = plt.subplots(joints, 1, figsize=(10, 1.9 * joints), sharex=True)
+    for j, ax in enumerate(axes):
+        ax.plot(recording.t[sel], np.degrees(recording.q[sel, j]), color="black", lw=1.4, label="measured")
+        for name, v in results.items():
+            if name == "hold":
+                continue
+            first = True
+            for w in v.windows:
+                if w.failure or w.t0 < lo or w.t0 > hi:
+                    continue
+                ax.plot(w.trajectory_t, np.degrees(w.trajectory_q[:, j]), color=colours.get(name, "gray"), lw=0.8,
+                        label=f"FMU, {name} friction" if first else None)
+                first = False
+        ax.set_ylabel(f"q{j + 1} [deg]")
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="upper right", fontsize=8, ncol=3)
+    axes[-1].set_xlabel("t [s]")
+    horizon = max(next(iter(results.values())).horizons)
+    fig.suptitle(f"Joint angles, {recording.name()}: measured, and the FMU run open loop for {horizon} s from the "
+                 f"measured state with the measured torques")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_errors(recording, results, path):
+    """Median and 95th percentile of the angle error against the horizon, per joint."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    colours = {"urdf": "tab:orange", "identified": "tab:blue", "fmu_default": "tab:green", "hold": "gray"}
+    any_v = next(iter(results.values()))
+    joints = recording.joints
+    fig, axes = plt.subplots(1, joints, figsize=(2.2 * joints, 3.2), sharey=True)
+    for j, ax in enumerate(axes):
+        for name, v in results.items():
+            if not len(v.errors()):
+                continue
+            h = np.array(v.horizons)
+            ax.plot(h, np.degrees(v.median()[:, j]), "o-", color=colours.get(name, "gray"), label=f"{name} median")
+            ax.plot(h, np.degrees(v.percentile95()[:, j]), "s--", color=colours.get(name, "gray"), label=f"{name} 95 %")
+        ax.set_yscale("log")
+        ax.set_title(f"joint {j + 1}", fontsize=9)
+        ax.set_xlabel("horizon [s]", fontsize=8)
+        ax.grid(alpha=0.3, which="both")
+    axes[0].set_ylabel("|q error| [deg]")
+    axes[-1].legend(fontsize=7)
+    fig.suptitle(f"Open-loop angle error of the FMU over {len(any_v.windows)} windows of {recording.name()}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def default_fmu():
+    return os.path.join(lwr_data.project_root(), "build", "fmus", "LwrArm")
+
+
+def default_identified():
+    return os.path.join(lwr_data.project_root(), "resources", "identified", "lwr4plus_friction.json")
+
+
+def positive(text):
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+    if not (value > 0.0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"{text} must be a positive number")
+    return value
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("recording", nargs="?", help="CSV recording (default: ../shared/data/lwr4plus-real/measurements_2.csv)")
+    p.add_argument("--fmu", default=default_fmu(), help="LwrArm.fmu or its unpacked folder (default: build/fmus/LwrArm)")
+    p.add_argument("--identified", default=default_identified(), help="identified friction JSON")
+    p.add_argument("--urdf", default=lwr_data.default_urdf(), help="robot description whose <dynamics> is 'urdf'")
+    p.add_argument("--configurations", default="urdf,identified", help="comma-separated: " + ", ".join(CONFIGURATIONS))
+    p.add_argument("--horizons", default="0.1,0.25,0.5", help="prediction horizons [s] (default 0.1,0.25,0.5)")
+    p.add_argument("--spacing", type=positive, default=0.25, help="time between window starts [s] (default 0.25)")
+    p.add_argument("--start", type=float, help="first window start [s]")
+    p.add_argument("--stop", type=float, help="last window start [s]")
+    p.add_argument("--step", type=positive, default=1e-3, help="communication step [s] (default 1e-3)")
+    p.add_argument("--solver", default="cvode_bdf", help="the FMU's solver parameter (default cvode_bdf: the URDF's "
+                                                         "Coulomb friction makes the ODE stiff)")
+    p.add_argument("--tolerance", type=positive, default=1e-6, help="relative tolerance (default 1e-6)")
+    p.add_argument("--velocity-scale", type=positive, default=0.05,
+                   help="coulomb_velocity_scale for the 'urdf' configuration [rad/s] (default: the FMU's 0.05)")
+    p.add_argument("--output", help="write the statistics to this JSON file")
+    p.add_argument("--plot-dir", help="write validation_angles.png and validation_errors.png here")
+    p.add_argument("--plot-span", default=None, help="time span of the angle plot, 'T0,T1' [s] (default: all)")
+    args = p.parse_args(argv)
+    try:
+        args.horizons = tuple(positive(x) for x in args.horizons.split(","))
+        args.plot_span = tuple(float(x) for x in args.plot_span.split(",")) if args.plot_span else None
+    except (argparse.ArgumentTypeError, ValueError) as e:
+        p.error(str(e))
+    for h in args.horizons:
+        if abs(h / args.step - round(h / args.step)) > 1e-9:
+            p.error(f"the horizon {h} s is not a multiple of the step {args.step} s")
+    args.configurations = [c.strip() for c in args.configurations.split(",") if c.strip()]
+    for c in args.configurations:
+        if c not in CONFIGURATIONS:
+            p.error(f"unknown configuration '{c}' (one of {', '.join(CONFIGURATIONS)})")
+    if args.recording is None:
+        defaults = lwr_data.default_recordings()
+        if defaults is None:
+            p.error("no recording given, and ../shared/data/lwr4plus-real is not there")
+        args.recording = defaults[1]
+    return args
+
+
+def main(argv=None):
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)
+    argv = sys.argv[1:] if argv is None else argv
+    args = parse_args(argv)
+    if not os.path.exists(args.fmu):
+        lwr_data.fail(f"{args.fmu}: no such FMU (build it: cmake --build build --target LwrArm_fmu, or pass --fmu)")
+    try:
+        chain = lwr_dynamics.read_urdf(args.urdf)
+        recording = lwr_data.read_recording(args.recording, joints=chain.dof)
+        configurations = [make_configuration(c, chain, args.identified, args.velocity_scale) for c in args.configurations]
+    except (lwr_data.RecordingError, lwr_dynamics.DescriptionError, ValueError, OSError) as e:
+        lwr_data.fail(str(e))
+    started = time.monotonic()
+
+    def progress(name, done, total):
+        if sys.stderr.isatty():
+            print(f"\r{name}: window {done}/{total}", end="" if done < total else "\n", file=sys.stderr)
+
+    try:
+        results = validate(args.fmu, recording, configurations, args.horizons, args.spacing, args.step, args.solver,
+                           args.tolerance, args.start, args.stop, progress)
+    except (lwr_fmu.FmuError, ValueError, OSError) as e:
+        lwr_data.fail(str(e))
+    print(f"validated {args.fmu} on {recording.name()} in {time.monotonic() - started:.1f} s "
+          f"(solver {args.solver}, rtol {args.tolerance}, step {args.step} s)")
+    print_report(recording, results)
+    if args.output:
+        with lwr_fmu.ArmFmu(args.fmu) as fmu:
+            guid = fmu.md.guid
+        settings = {"fmu_guid": guid, "git_commit": identify_friction.git_commit(),
+                    "command": "scripts/validate_fmu.py " + " ".join(argv),
+                    "solver": args.solver, "relative_tolerance": args.tolerance, "step_s": args.step,
+                    "spacing_s": args.spacing, "start_s": args.start, "stop_s": args.stop,
+                    "identified": os.path.relpath(args.identified, lwr_data.project_root())
+                    if "identified" in args.configurations else None}
+        with open(args.output, "w") as f:
+            json.dump(results_json(recording, results, settings), f, indent=2)
+            f.write("\n")
+        print(f"\nwrote {args.output}")
+    if args.plot_dir:
+        os.makedirs(args.plot_dir, exist_ok=True)
+        plot_angles(recording, results, os.path.join(args.plot_dir, "validation_angles.png"), args.plot_span)
+        plot_errors(recording, results, os.path.join(args.plot_dir, "validation_errors.png"))
+        print(f"wrote the figures to {args.plot_dir}")
+    failed = sum(len(v.failures()) for v in results.values())
+    return 0 if failed == 0 else 3
+
+
+if __name__ == "__main__":
+    sys.exit(main())
