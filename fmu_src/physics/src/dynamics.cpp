@@ -7,6 +7,9 @@
 // 3x3 products out of line, which doubles the cost of aba() on a 7-joint arm.
 #include "lwr/physics/dynamics.hpp"
 
+#include <array>
+#include <utility>
+
 #if defined(__GNUC__) && !defined(__clang__)
 #define LWR_FLATTEN __attribute__((flatten))
 #else
@@ -24,10 +27,11 @@ Workspace::Workspace(const SerialChain& chain)
       force(chain.dof()),
       articulated(chain.dof()),
       U(chain.dof()),
-      D(chain.dof()),
+      D_inverse(chain.dof()),
       u(chain.dof()),
       cos_q(chain.dof()),
-      sin_q(chain.dof()) {}
+      sin_q(chain.dof()),
+      motion(chain.dof()) {}
 
 LWR_FLATTEN void forward_kinematics(const SerialChain& chain, Workspace& ws, ConstVectorRef q, ConstVectorRef qd) {
   const int n = chain.dof();
@@ -120,73 +124,304 @@ LWR_FLATTEN void crba(const SerialChain& chain, Workspace& ws, ConstVectorRef q,
   }
 }
 
+namespace {
+
+/// The parent's articulated inertia before its own projection, IA = (its rigid inertia) +
+/// R I R^T, and its bias wrench pA += R W, for the child's contribution I, W (about the parent
+/// origin, in J's axes) and R the placement rotation.
+///
+/// For an axis-aligned R (index `rotation` in kAxisRotations) the entries only move and change
+/// sign: (R M R^T)(i, j) = sign_i sign_j M(perm_i, perm_j), with every index and sign a constant.
+template <int rotation>
+void add_through_axis_rotation(const ArticulatedInertia& I, const Wrench& W, const RigidBodyInertia& rigid,
+                               ArticulatedInertia& out, Wrench& pA) {
+  constexpr AxisRotation R = kAxisRotations.rotation[rotation];
+  const Mat3& Io = rigid.rotational;
+  const Vec3& h = rigid.first_moment;
+  const double m = rigid.mass;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      const double sij = R.sign[i] * R.sign[j];
+      out.A(i, j) = Io(i, j) + sij * I.A(R.perm[i], R.perm[j]);
+      out.B(i, j) = sij * I.B(R.perm[i], R.perm[j]);
+      out.C(i, j) = sij * I.C(R.perm[i], R.perm[j]);
+    }
+  // The rigid part of B and C: B = [h]x, C = m 1.
+  out.B(0, 1) -= h.z();
+  out.B(0, 2) += h.y();
+  out.B(1, 0) += h.z();
+  out.B(1, 2) -= h.x();
+  out.B(2, 0) -= h.y();
+  out.B(2, 1) += h.x();
+  out.C(0, 0) += m;
+  out.C(1, 1) += m;
+  out.C(2, 2) += m;
+  for (int i = 0; i < 3; ++i) {
+    pA.moment[i] += R.sign[i] * W.moment[R.perm[i]];
+    pA.force[i] += R.sign[i] * W.force[R.perm[i]];
+  }
+}
+
+/// The same for a general placement rotation.
+void add_through_rotation(const Mat3& R, const ArticulatedInertia& I, const Wrench& W, const RigidBodyInertia& rigid,
+                          ArticulatedInertia& out, Wrench& pA) {
+  out = ArticulatedInertia::from(rigid);
+  out.A += detail::rotate_symmetric(R, I.A);
+  out.B += detail::rotate_general(R, I.B);
+  out.C += detail::rotate_symmetric(R, I.C);
+  pA.moment += R * W.moment;
+  pA.force += R * W.force;
+}
+
+using AddThroughAxisRotation = void (*)(const ArticulatedInertia&, const Wrench&, const RigidBodyInertia&,
+                                        ArticulatedInertia&, Wrench&);
+template <int... k>
+constexpr std::array<AddThroughAxisRotation, sizeof...(k)> axis_rotation_kernels(std::integer_sequence<int, k...>) {
+  return {&add_through_axis_rotation<k>...};
+}
+/// One kernel per axis-aligned rotation, indexed like kAxisRotations: a joint costs one
+/// indirect call instead of a switch or runtime index arithmetic on 27 entries.
+constexpr auto kAddThroughAxisRotation = axis_rotation_kernels(std::make_integer_sequence<int, 24>{});
+
+LWR_INLINE void add_to_parent(const Joint& joint, const ArticulatedInertia& I, const Wrench& W,
+                              const RigidBodyInertia& rigid, ArticulatedInertia& out, Wrench& pA) {
+  if (joint.placement_axis_rotation >= 0)
+    kAddThroughAxisRotation[joint.placement_axis_rotation](I, W, rigid, out, pA);
+  else
+    add_through_rotation(joint.placement.R, I, W, rigid, out, pA);
+}
+
+/// Moves the reference point of an articulated inertia and of a wrench (both in the same axes)
+/// to a new origin, the old origin being at d e_k [m] from it. With P = [d e_k]x:
+///   A' = A - B P - (B P)^T - P C P,  B' = B - (C P)^T,  C' = C,  n' = n + d e_k x F.
+/// With k1, k2 the other axes in cyclic order, P e_k1 = d e_k2 and P e_k2 = -d e_k1: only the
+/// k1 and k2 rows and columns change (32 flops against 88 for a shift in a general direction).
+template <int k>
+LWR_INLINE void shift_along_axis(double d, ArticulatedInertia& I, Wrench& W) {
+  constexpr int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+  Mat3& A = I.A;
+  Mat3& B = I.B;
+  const Mat3& C = I.C;
+  const double dd = d * d;
+  // A' first: it needs the B before the shift.
+  const double a_k_k1 = A(k, k1) - d * B(k, k2);
+  const double a_k_k2 = A(k, k2) + d * B(k, k1);
+  const double a_k1_k1 = A(k1, k1) - 2.0 * d * B(k1, k2) + dd * C(k2, k2);
+  const double a_k2_k2 = A(k2, k2) + 2.0 * d * B(k2, k1) + dd * C(k1, k1);
+  const double a_k1_k2 = A(k1, k2) + d * (B(k1, k1) - B(k2, k2)) - dd * C(k1, k2);
+  A(k, k1) = A(k1, k) = a_k_k1;
+  A(k, k2) = A(k2, k) = a_k_k2;
+  A(k1, k1) = a_k1_k1;
+  A(k2, k2) = a_k2_k2;
+  A(k1, k2) = A(k2, k1) = a_k1_k2;
+  for (int j = 0; j < 3; ++j) {
+    B(k1, j) -= d * C(j, k2);
+    B(k2, j) += d * C(j, k1);
+  }
+  W.moment[k1] -= d * W.force[k2];
+  W.moment[k2] += d * W.force[k1];
+}
+
+/// Shift by r [m] (the child origin relative to the parent origin), one axis at a time: the
+/// shifts compose, and axis-aligned arms have one non-zero component.
+LWR_INLINE void shift_to_parent(const Vec3& r, ArticulatedInertia& I, Wrench& W) {
+  if (r.x() != 0.0) shift_along_axis<0>(r.x(), I, W);
+  if (r.y() != 0.0) shift_along_axis<1>(r.y(), I, W);
+  if (r.z() != 0.0) shift_along_axis<2>(r.z(), I, W);
+}
+
+/// An (x, y) pair: the part of a vector, or of a matrix column, that a rotation about z mixes.
+/// Mat3 is column major, so the x-y part of a column is two adjacent doubles.
+/// Working on the pairs lets Eigen use one SSE2 operation (baseline x86-64) for both.
+using XY = Eigen::Vector2d;
+using ConstXYMap = Eigen::Map<const XY, Eigen::Unaligned>;
+using XYMap = Eigen::Map<XY, Eigen::Unaligned>;
+LWR_INLINE ConstXYMap xy(const Mat3& M, int col) { return ConstXYMap(&M(0, col)); }
+LWR_INLINE XYMap xy(Mat3& M, int col) { return XYMap(&M(0, col)); }
+LWR_INLINE ConstXYMap xy(const Vec3& v) { return ConstXYMap(v.data()); }
+/// Rz(q) applied to an x-y pair, (c x - s y, s x + c y).
+LWR_INLINE XY rotate_z(double c, double s, const XY& v) { return c * v + s * XY(-v.y(), v.x()); }
+
+/// Pass 2 for a revolute joint (S = e_z angular): with U = IA S, D = S^T IA S, u = tau - S^T pA,
+/// the projected inertia Ia = IA - U U^T / D and bias pa = pA + Ia c + U u / D, rotated by Rz(q)
+/// into J's axes (about the child origin).
+///
+/// Ia S = 0 exactly, so row and column z of Ia.A and row z of Ia.B vanish: the projection and the
+/// rotation skip them. The rest works on x-y pairs of columns, which Rz(q) mixes.
+LWR_INLINE void project_revolute(const ArticulatedInertia& IA, const Wrench& pA, const Twist& c_bias, double tau_i,
+                                 double c, double s, Wrench& U, double& inv_D, double& u, ArticulatedInertia& I_J,
+                                 Wrench& pa_J) {
+  const XY Um = xy(IA.A, 2);
+  const double D = IA.A(2, 2);
+  const double Uf0 = IA.B(2, 0), Uf1 = IA.B(2, 1), Uf2 = IA.B(2, 2);
+  const double iD = 1.0 / D;
+  const double u_i = tau_i - pA.moment.z();
+  const XY wm = Um * iD;
+  const XY wf = XY(Uf0, Uf1) * iD;
+  // Ia, its non-zero part, by x-y pairs of columns.
+  const XY a0 = xy(IA.A, 0) - wm * Um.x(), a1 = xy(IA.A, 1) - wm * Um.y();
+  const XY b0 = xy(IA.B, 0) - wm * Uf0, b1 = xy(IA.B, 1) - wm * Uf1, b2 = xy(IA.B, 2) - wm * Uf2;
+  const XY c0 = xy(IA.C, 0) - wf * Uf0, c1 = xy(IA.C, 1) - wf * Uf1, c2 = xy(IA.C, 2) - wf * Uf2;
+  const double czz = IA.C(2, 2) - Uf2 * iD * Uf2;
+  // pa = pA + Ia c + U u / D, c having no z components (c = T x S qd); S^T pa = S^T pA + u = tau.
+  const XY ca = xy(c_bias.angular), cl = xy(c_bias.linear);
+  const double uD = u_i * iD;
+  const XY n = xy(pA.moment) + a0 * ca.x() + a1 * ca.y() + b0 * cl.x() + b1 * cl.y() + Um * uD;
+  // The force needs the rows of B's x-y block: B^T ca = ca.x() (b00, b01) + ca.y() (b10, b11).
+  const XY f = xy(pA.force) + XY(b0.x(), b1.x()) * ca.x() + XY(b0.y(), b1.y()) * ca.y() + c0 * cl.x() + c1 * cl.y() +
+               XY(Uf0, Uf1) * uD;
+  const double fz = pA.force.z() + b2.dot(ca) + c2.dot(cl) + Uf2 * uD;
+  U.moment = {Um.x(), Um.y(), D};
+  U.force = {Uf0, Uf1, Uf2};
+  inv_D = iD;
+  u = u_i;
+  // Into J's axes: Rz M Rz^T, rotating the rows (each column pair), then the x and y columns.
+  // The symmetric blocks use the double angle instead: their diagonal mean stays and the
+  // traceless part turns by 2q (c2 = cos 2q, s2 = sin 2q).
+  const double cos2 = c * c - s * s, sin2 = 2.0 * c * s;
+  const double a_mean = 0.5 * (a0.x() + a1.y()), a_half = 0.5 * (a0.x() - a1.y());
+  const double a_d = a_half * cos2 - a1.x() * sin2;
+  I_J.A(0, 0) = a_mean + a_d;
+  I_J.A(1, 1) = a_mean - a_d;
+  I_J.A(0, 1) = I_J.A(1, 0) = a_half * sin2 + a1.x() * cos2;
+  I_J.A(0, 2) = I_J.A(2, 0) = I_J.A(1, 2) = I_J.A(2, 1) = I_J.A(2, 2) = 0.0;
+  const XY rb0 = rotate_z(c, s, b0), rb1 = rotate_z(c, s, b1);
+  xy(I_J.B, 0) = c * rb0 - s * rb1;
+  xy(I_J.B, 1) = s * rb0 + c * rb1;
+  xy(I_J.B, 2) = rotate_z(c, s, b2);
+  I_J.B(2, 0) = I_J.B(2, 1) = I_J.B(2, 2) = 0.0;
+  const double c_mean = 0.5 * (c0.x() + c1.y()), c_half = 0.5 * (c0.x() - c1.y());
+  const double c_d = c_half * cos2 - c1.x() * sin2;
+  I_J.C(0, 0) = c_mean + c_d;
+  I_J.C(1, 1) = c_mean - c_d;
+  I_J.C(0, 1) = I_J.C(1, 0) = c_half * sin2 + c1.x() * cos2;
+  const XY rc2 = rotate_z(c, s, c2);
+  xy(I_J.C, 2) = rc2;
+  I_J.C(2, 0) = rc2.x();
+  I_J.C(2, 1) = rc2.y();
+  I_J.C(2, 2) = czz;
+  const XY rn = rotate_z(c, s, n), rf = rotate_z(c, s, f);
+  pa_J.moment = {rn.x(), rn.y(), tau_i};
+  pa_J.force = {rf.x(), rf.y(), fz};
+}
+
+/// Pass 2 for a prismatic joint (S = e_z linear), in full: U = (B col z, C col z), D = C_zz.
+LWR_INLINE void project_prismatic(const ArticulatedInertia& IA, const Wrench& pA, const Twist& c_bias, double tau_i,
+                                  Wrench& U, double& inv_D, double& u, ArticulatedInertia& Ia, Wrench& pa) {
+  U = {IA.B.col(2), IA.C.col(2)};
+  inv_D = 1.0 / IA.C(2, 2);
+  u = tau_i - pA.force.z();
+  const Vec3 Um = U.moment * inv_D, Uf = U.force * inv_D;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) {
+      Ia.A(r, k) = IA.A(r, k) - Um[r] * U.moment[k];
+      Ia.B(r, k) = IA.B(r, k) - Um[r] * U.force[k];
+      Ia.C(r, k) = IA.C(r, k) - Uf[r] * U.force[k];
+    }
+  pa = pA + Ia * c_bias + U * (u * inv_D);
+}
+
+/// T x* (M T): the rate of change of a rigid body's momentum M T carried by its own twist T
+/// (about the body origin, in the body frame), written out for M = (I_o, h = m c, m).
+LWR_INLINE Wrench velocity_product_wrench(const RigidBodyInertia& M, const Twist& T) {
+  const double w0 = T.angular[0], w1 = T.angular[1], w2 = T.angular[2];
+  const double v0 = T.linear[0], v1 = T.linear[1], v2 = T.linear[2];
+  const double h0 = M.first_moment[0], h1 = M.first_moment[1], h2 = M.first_moment[2];
+  const double m = M.mass;
+  const Mat3& I = M.rotational;
+  // Momentum: L = I_o w + h x v, P = m v - h x w.
+  const double L0 = I(0, 0) * w0 + I(0, 1) * w1 + I(0, 2) * w2 + (h1 * v2 - h2 * v1);
+  const double L1 = I(1, 0) * w0 + I(1, 1) * w1 + I(1, 2) * w2 + (h2 * v0 - h0 * v2);
+  const double L2 = I(2, 0) * w0 + I(2, 1) * w1 + I(2, 2) * w2 + (h0 * v1 - h1 * v0);
+  const double P0 = m * v0 - (h1 * w2 - h2 * w1);
+  const double P1 = m * v1 - (h2 * w0 - h0 * w2);
+  const double P2 = m * v2 - (h0 * w1 - h1 * w0);
+  // (w x L + v x P, w x P).
+  Wrench W;
+  W.moment = {(w1 * L2 - w2 * L1) + (v1 * P2 - v2 * P1), (w2 * L0 - w0 * L2) + (v2 * P0 - v0 * P2),
+              (w0 * L1 - w1 * L0) + (v0 * P1 - v1 * P0)};
+  W.force = {w1 * P2 - w2 * P1, w2 * P0 - w0 * P2, w0 * P1 - w1 * P0};
+  return W;
+}
+
+LWR_INLINE bool is_zero(const Wrench& W) {
+  return W.moment[0] == 0.0 && W.moment[1] == 0.0 && W.moment[2] == 0.0 && W.force[0] == 0.0 &&
+         W.force[1] == 0.0 && W.force[2] == 0.0;
+}
+
+}  // namespace
+
 LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, ConstVectorRef qd,
                      ConstVectorRef tau, const Wrench* f_ext, VectorRef qdd) {
   const int n = chain.dof();
+  if (n == 0) return;
+  const Joint* joints = chain.joints.data();
+  const Link* links = chain.links.data();
+  Joint::Motion* motion = ws.motion.data();
+  Twist* twist = ws.twist.data();
+  Twist* c_bias = ws.bias_acceleration.data();
+  Twist* accel = ws.acceleration.data();
+  Wrench* pA = ws.force.data();
+  ArticulatedInertia* IA = ws.articulated.data();
+  Wrench* U = ws.U.data();
+  double* inv_D = ws.D_inverse.data();
+  double* u = ws.u.data();
+  // The joints' motions first: sin and cos are library calls, which would otherwise force the
+  // loop below to keep its values in memory.
+  for (int i = 0; i < n; ++i) motion[i] = joints[i].motion(q[i]);
   // Pass 1, outward: twists, velocity-product accelerations, rigid-body bias wrenches.
   for (int i = 0; i < n; ++i) {
-    const Joint& joint = chain.joints[i];
-    const Link& link = chain.links[i];
-    const Pose X = joint.relative_pose(q[i], ws.cos_q[i], ws.sin_q[i]);
-    ws.X_parent_body[i] = X;
-    const Twist T_rel = joint.relative_twist(qd[i]);
-    const Twist T = i == 0 ? T_rel : adjoint_inverse(X, ws.twist[i - 1]) + T_rel;
-    ws.twist[i] = T;
-    ws.bias_acceleration[i] = ad(T, T_rel);
-    ws.force[i] = ad_dual(T, link.momentum(T));
-    if (f_ext) ws.force[i] -= link.external_wrench(f_ext[i]);
-    ws.articulated[i] = link.inertia_6x6;
+    const Joint& joint = joints[i];
+    Twist T = i == 0 ? Twist::Zero() : joint.twist_to_child(motion[i], twist[i - 1]);
+    const double qd_i = qd[i];
+    // c = T x (S qd): with S = e_z, (omega x e_z) qd = (omega_y, -omega_x, 0) qd.
+    if (joint.type == Joint::Type::Revolute) {
+      T.angular.z() += qd_i;
+      c_bias[i].angular = {T.angular.y() * qd_i, -T.angular.x() * qd_i, 0.0};
+      c_bias[i].linear = {T.linear.y() * qd_i, -T.linear.x() * qd_i, 0.0};
+    } else {
+      T.linear.z() += qd_i;
+      c_bias[i].angular = Vec3::Zero();
+      c_bias[i].linear = {T.angular.y() * qd_i, -T.angular.x() * qd_i, 0.0};
+    }
+    twist[i] = T;
+    pA[i] = velocity_product_wrench(links[i].inertia, T);
+    // The collision port: a zero wrench (the usual case) needs no transformation.
+    if (f_ext && !is_zero(f_ext[i])) pA[i] -= links[i].external_wrench(f_ext[i]);
   }
   // Pass 2, inward: articulated inertias and bias wrenches, each joint's free direction
   // projected out before the body is seen through the joint by its parent.
-  for (int i = n - 1; i >= 0; --i) {
-    const Joint& joint = chain.joints[i];
-    const ArticulatedInertia& IA = ws.articulated[i];
-    // U = IA S and D = S^T IA S: with S = e_z, a column and a diagonal entry of IA.
-    Wrench U;
-    if (joint.type == Joint::Type::Revolute) {
-      U.moment = IA.A.col(2);
-      U.force = IA.B.row(2).transpose();
-    } else {
-      U.moment = IA.B.col(2);
-      U.force = IA.C.col(2);
-    }
-    const double D = joint.torque(U);
-    const double u = tau[i] - joint.torque(ws.force[i]);
-    ws.U[i] = U;
-    ws.D[i] = D;
-    ws.u[i] = u;
-    if (i == 0) break;
-    const double inv_D = 1.0 / D;
-    // Ia = IA - U U^T / D, blockwise, symmetric blocks by their upper triangle.
+  IA[n - 1] = ArticulatedInertia::from(links[n - 1].inertia);
+  for (int i = n - 1; i > 0; --i) {
+    const Joint& joint = joints[i];
+    const Joint::Motion& m = motion[i];
     ArticulatedInertia Ia;
-    const Vec3 Um = U.moment * inv_D, Uf = U.force * inv_D;
-    for (int r = 0; r < 3; ++r)
-      for (int c = r; c < 3; ++c) {
-        Ia.A(r, c) = Ia.A(c, r) = IA.A(r, c) - Um[r] * U.moment[c];
-        Ia.C(r, c) = Ia.C(c, r) = IA.C(r, c) - Uf[r] * U.force[c];
-      }
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) Ia.B(r, c) = IA.B(r, c) - Um[r] * U.force[c];
-    const Wrench pa = ws.force[i] + Ia * ws.bias_acceleration[i] + U * (u * inv_D);
-    const Pose& X = ws.X_parent_body[i];
-    const ArticulatedInertia Ip = joint.transmit_inertia(X, ws.cos_q[i], ws.sin_q[i], Ia);
-    ArticulatedInertia& parent = ws.articulated[i - 1];
-    parent.A += Ip.A;
-    parent.B += Ip.B;
-    parent.C += Ip.C;
-    ws.force[i - 1] += adjoint_dual(X, pa);
+    Wrench pa;
+    if (joint.type == Joint::Type::Revolute)
+      project_revolute(IA[i], pA[i], c_bias[i], tau[i], m.c, m.s, U[i], inv_D[i], u[i], Ia, pa);
+    else
+      project_prismatic(IA[i], pA[i], c_bias[i], tau[i], U[i], inv_D[i], u[i], Ia, pa);
+    // Now in J's axes about the child origin: shift to the parent origin, rotate into the
+    // parent's axes, and add to what the parent already carries.
+    shift_to_parent(m.r, Ia, pa);
+    add_to_parent(joint, Ia, pa, links[i - 1].inertia, IA[i - 1], pA[i - 1]);
   }
+  // Joint 0 has no parent body to pass its inertia to: pass 3 needs only its U, D and u.
+  const bool revolute_0 = joints[0].type == Joint::Type::Revolute;
+  U[0] = revolute_0 ? Wrench{IA[0].A.col(2), IA[0].B.row(2).transpose()} : Wrench{IA[0].B.col(2), IA[0].C.col(2)};
+  inv_D[0] = 1.0 / joints[0].torque(U[0]);
+  u[0] = tau[0] - joints[0].torque(pA[0]);
   // Pass 3, outward: accelerations.
   const Twist a_base = base_acceleration(chain);
   for (int i = 0; i < n; ++i) {
-    const Joint& joint = chain.joints[i];
-    const Twist& a_parent = i == 0 ? a_base : ws.acceleration[i - 1];
-    const Twist a = adjoint_inverse(ws.X_parent_body[i], a_parent) + ws.bias_acceleration[i];
-    const Wrench& U = ws.U[i];
-    const double qdd_i = (ws.u[i] - (U.moment.dot(a.angular) + U.force.dot(a.linear))) / ws.D[i];
+    const Joint& joint = joints[i];
+    Twist a = joint.twist_to_child(motion[i], i == 0 ? a_base : accel[i - 1]) + c_bias[i];
+    const Wrench& Ui = U[i];
+    const double qdd_i = (u[i] - (Ui.moment.dot(a.angular) + Ui.force.dot(a.linear))) * inv_D[i];
     qdd[i] = qdd_i;
-    ws.acceleration[i] = a + joint.relative_twist(qdd_i);
+    if (joint.type == Joint::Type::Revolute) a.angular.z() += qdd_i;
+    else a.linear.z() += qdd_i;
+    accel[i] = a;
   }
 }
 

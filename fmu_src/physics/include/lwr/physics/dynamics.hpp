@@ -33,10 +33,11 @@ struct Workspace {
   std::vector<Twist> acceleration;
   std::vector<Wrench> force;
   std::vector<ArticulatedInertia> articulated;
-  std::vector<Wrench> U;
-  std::vector<double> D;
-  std::vector<double> u;
+  std::vector<Wrench> U;          ///< U = IA S (aba)
+  std::vector<double> D_inverse;  ///< 1 / (S^T IA S) (aba)
+  std::vector<double> u;          ///< tau - S^T pA (aba)
   std::vector<double> cos_q, sin_q;
+  std::vector<Joint::Motion> motion;  ///< each joint's motion at q (aba)
 };
 
 /// Pose of frame B_i in W and twist of each body in B_i, from q and qd.

@@ -81,17 +81,33 @@ class Joint {
   /// H_{B_parent, B_child} at q = 0: where the joint sits on its parent body (set_placement()).
   Pose placement;
   bool placement_is_permutation = false;
+  /// When placement_is_permutation: placement.R(i, placement_perm[i]) = placement_sign[i], the
+  /// other entries zero, so (R x)_i = placement_sign[i] x[placement_perm[i]] ...
   int placement_perm[3] = {0, 1, 2};
   double placement_sign[3] = {1.0, 1.0, 1.0};
+  /// ... and (R^T x)_k = placement_sign_T[k] x[placement_perm_T[k]].
+  int placement_perm_T[3] = {0, 1, 2};
+  double placement_sign_T[3] = {1.0, 1.0, 1.0};
+  /// When placement_is_permutation: the index of placement.R in kAxisRotations, else -1.
+  int placement_axis_rotation = -1;
+  /// placement.p expressed in the joint frame J (R^T p): the child origin at q = 0 as seen from
+  /// the parent origin, in the axes that the joint's motion is simple in (see Motion).
+  Vec3 placement_p_J = Vec3::Zero();
   JointFriction friction;
   JointLimitWall limit;
   double effort_limit = 0.0;     ///< from the URDF, informative [N.m]
   double velocity_limit = 0.0;   ///< from the URDF, informative [rad/s]
 
-  /// Sets the placement and notes whether its rotation is a signed permutation (axes
-  /// aligned, as in most arms), which lets transmit_inertia() skip the constant rotation.
+  /// Sets the placement and what the recursive loops derive from it (so set it only here):
+  /// whether its rotation is a signed permutation (axes aligned, as in most arms), which lets
+  /// them skip the constant rotation, its index in kAxisRotations, and placement_p_J.
   void set_placement(const Pose& H) {
     placement = H;
+    // Offsets below 1e-15 |p| are the rounding residue of the URDF's rotations (cos(pi/2) is
+    // 6e-17, not 0); exact zeros let the recursive loops skip whole single-axis shifts.
+    const double p_scale = 1e-15 * H.p.norm();
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(placement.p[i]) <= p_scale) placement.p[i] = 0.0;
     placement_is_permutation = true;
     for (int i = 0; i < 3; ++i) {
       int nonzero = 0;
@@ -111,7 +127,67 @@ class Joint {
       // Snap to the exact permutation, so both code paths use the same rotation.
       placement.R.setZero();
       for (int i = 0; i < 3; ++i) placement.R(i, placement_perm[i]) = placement_sign[i];
+      for (int i = 0; i < 3; ++i) {
+        placement_perm_T[placement_perm[i]] = i;
+        placement_sign_T[placement_perm[i]] = placement_sign[i];
+      }
     }
+    placement_axis_rotation = -1;
+    for (int k = 0; placement_is_permutation && k < 24; ++k) {
+      const AxisRotation& r = kAxisRotations.rotation[k];
+      bool same = true;
+      for (int i = 0; i < 3; ++i) same = same && r.perm[i] == placement_perm[i] && r.sign[i] == placement_sign[i];
+      if (same) placement_axis_rotation = k;
+    }
+    placement_p_J = placement.R.transpose() * placement.p;
+  }
+
+  /// The joint's motion at one q in the factored form the recursive loops use. With J the joint
+  /// frame (the child frame at q = 0, H_{B_parent, J} = placement), relative_pose(q) is
+  ///   R_{parent,child} = placement.R Rz(c, s),   p_{parent,child} = placement.R r,
+  /// where Rz(c, s) is the rotation about z with c = cos q, s = sin q (identity for a prismatic
+  /// joint) and r [m] is the child origin relative to the parent origin in J's axes (placement_p_J,
+  /// plus q e_z for a prismatic joint). Every transformation through the joint then splits into
+  /// a rotation about z (4 multiplications per vector), a shift by r, and the constant placement
+  /// rotation (a signed permutation in most arms: no arithmetic at all).
+  struct Motion {
+    double c = 1.0;
+    double s = 0.0;
+    Vec3 r = Vec3::Zero();
+  };
+  LWR_INLINE Motion motion(double q) const {
+    Motion m;
+    m.r = placement_p_J;
+    if (type == Type::Revolute) {
+      m.c = std::cos(q);
+      m.s = std::sin(q);
+    } else {
+      m.r.z() += q;
+    }
+    return m;
+  }
+
+  /// placement.R^T x.
+  LWR_INLINE Vec3 placement_unrotate(const Vec3& x) const {
+    if (!placement_is_permutation) return placement.R.transpose() * x;
+    return {placement_sign_T[0] * x[placement_perm_T[0]], placement_sign_T[1] * x[placement_perm_T[1]],
+            placement_sign_T[2] * x[placement_perm_T[2]]};
+  }
+
+  /// The parent's twist (in B_parent) seen in the child frame, Ad^-1 T_parent with
+  /// Ad = Ad_{H_{B_parent, B_child}(q)}: the same as adjoint_inverse(relative_pose(q), T_parent).
+  LWR_INLINE Twist twist_to_child(const Motion& m, const Twist& T_parent) const {
+    // In J's axes: omega_J = R^T omega, v_J = R^T v + omega_J x r (the velocity of the point
+    // that is the child origin); then into the child axes with Rz^T.
+    const Vec3 w = placement_unrotate(T_parent.angular);
+    const Vec3 u = placement_unrotate(T_parent.linear);
+    const double v0 = u[0] + (w[1] * m.r[2] - w[2] * m.r[1]);
+    const double v1 = u[1] + (w[2] * m.r[0] - w[0] * m.r[2]);
+    const double v2 = u[2] + (w[0] * m.r[1] - w[1] * m.r[0]);
+    Twist T;
+    T.angular = {m.c * w[0] + m.s * w[1], m.c * w[1] - m.s * w[0], w[2]};
+    T.linear = {m.c * v0 + m.s * v1, m.c * v1 - m.s * v0, v2};
+    return T;
   }
 
   /// H_{B_parent, B_child}(q) = placement * Rz(q)  (or * Tz(q) for a prismatic joint).

@@ -272,6 +272,37 @@ LWR_INLINE ArticulatedInertia transform_to_parent(const Pose& H_AB, const Articu
                        detail::rotate_symmetric(R, I_B.C));
 }
 
+/// The 24 rotations that map coordinate axes onto coordinate axes: signed permutation matrices
+/// R(i, perm[i]) = sign[i] with det R = +1. Joints whose placement is one of them (most arms)
+/// are transformed by code specialised to it at compile time (see dynamics.cpp), where the
+/// rotation costs nothing but sign flips.
+struct AxisRotation {
+  int perm[3];
+  double sign[3];
+};
+namespace detail {
+constexpr int permutation_parity(int a, int b, int c) { return (a < b) + (a < c) + (b < c); }
+struct AxisRotationTable {
+  AxisRotation rotation[24];
+  constexpr AxisRotationTable() : rotation{} {
+    int n = 0;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (int c = 0; c < 3; ++c) {
+          if (a == b || b == c || a == c) continue;
+          // det = sign(perm) s0 s1 s2; an even number of inversions keeps the sign.
+          const double perm_sign = (3 - permutation_parity(a, b, c)) % 2 == 0 ? 1.0 : -1.0;
+          for (int bits = 0; bits < 8; ++bits) {
+            const double s0 = bits & 1 ? -1.0 : 1.0, s1 = bits & 2 ? -1.0 : 1.0, s2 = bits & 4 ? -1.0 : 1.0;
+            if (perm_sign * s0 * s1 * s2 < 0.0) continue;
+            rotation[n++] = AxisRotation{{a, b, c}, {s0, s1, s2}};
+          }
+        }
+  }
+};
+}  // namespace detail
+inline constexpr detail::AxisRotationTable kAxisRotations{};
+
 /// Rotation about a unit axis by an angle [rad] (Rodrigues).
 inline Mat3 rotation_about(const Vec3& unit_axis, double angle) {
   return Eigen::AngleAxisd(angle, unit_axis).toRotationMatrix();
