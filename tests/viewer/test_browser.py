@@ -5,7 +5,7 @@ FMU (the arm released at q[2] = 0.5 rad, falling for 0.5 s) from disk and
   - draws the arm: its orange links cover a good part of the screenshots at the first and the
     last time, and the force arrow (a force added to the result) is drawn at both;
   - shows it moving: the arm's pixels at those two times are mostly different ones;
-  - plays when Play is pressed, and the slider seeks.
+  - plays when Play is pressed, the slider seeks, the arrow scale choice scales the arrows.
 Exits 77 (ctest: skipped) when there is no Chromium.
 
 usage: test_browser.py --lwr-cosim EXE --fmu LwrArm.fmu --work DIR
@@ -109,6 +109,11 @@ def main():
         a, b = shots["start"][0], shots["stop"][0]
         changed = len(a ^ b) / max(len(a | b), 1)
         check(changed > 0.3, "the arm has moved: %.0f %% of its pixels differ between the two times" % (100 * changed))
+
+        base = page.evaluate("lwrReplay.forceScale")
+        page.evaluate("(() => { const s = document.getElementById('lwr-force-scale'); s.value = '4';"
+                      " s.dispatchEvent(new Event('change')); })()")
+        check(abs(page.evaluate("lwrReplay.forceScale") / base - 4) < 1e-12, "the arrow scale choice scales the arrows")
 
         page.evaluate("lwrReplay.seek(lwrReplay.start); document.getElementById('lwr-play').click()")
         check(page.wait_for("lwrReplay.time > lwrReplay.start", timeout=10), "Play runs the time on")

@@ -269,6 +269,7 @@ class Build(Files):
         force = data["forces"][0]
         self.assertEqual((force["body"], force["source"]), ("lwr_3_link", "body[3].f"))
         self.assertAlmostEqual(data["max_force"], 10.0)
+        self.assertAlmostEqual(data["typical_force"], 10.0)
         for n, t in enumerate(data["times"]):
             p, q = link_pose(3, t)
             (expected, _) = replay.force_arrow(p, q, [10, 0, 0], [0, 0, 2 * t])

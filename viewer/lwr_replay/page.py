@@ -11,7 +11,9 @@ The data is JSON in a <script type="application/json" id="replay-data"> element:
   obstacles[] name, shapes[] (in the world frame),
   forces[] body, source, arrows[6 n]: per frame a point of the line of action and the force
            [N], both in the world,
-  max_force               largest |force| of all arrows [N].
+  max_force, typical_force  largest and median |force| of the arrows that are not zero [N]
+                          (the page scales arrows by the median: impacts can be 100 times
+                          the forces of resting contact).
 A shape is kind (sphere, cylinder, capsule, box, plane), p [m] and q (w, x, y, z) of its pose,
 and radius, length (along its z) or size [m].
 """

@@ -11,6 +11,7 @@ Contact forces are the contact world's outputs NAME[k].f[1..3] (force [N]) and N
 
 import math
 import re
+import statistics
 import sys
 
 from . import geometry
@@ -190,7 +191,7 @@ def build(result, robot=None, scene=None, system=None, contact_instance=None, ar
               % (result.source, result.time[valid], result.time[valid - 1]), file=sys.stderr)
     rows = frame_indices(result.time[:valid], fps)
     out_bodies, out_forces = [], []
-    max_force = 0.0
+    sizes = []
     for name, role, shapes, track, index in bodies:
         poses = []
         for r in rows:
@@ -207,7 +208,8 @@ def build(result, robot=None, scene=None, system=None, contact_instance=None, ar
             for r in rows:
                 p, q = track.pose(r)
                 arrow, size = force_arrow(p, q, [c[r] for c in f_cols], [c[r] for c in t_cols])
-                max_force = max(max_force, size)
+                if size > 0.0:
+                    sizes.append(size)
                 arrows.extend(round(v, 5) for v in arrow)
             source = qualified(force_source[0], "%s[%d].f" % (force_source[1], index))
             out_forces.append({"body": name, "source": source, "arrows": arrows})
@@ -220,7 +222,8 @@ def build(result, robot=None, scene=None, system=None, contact_instance=None, ar
         "bodies": out_bodies,
         "obstacles": [{"name": n, "shapes": [s.to_json() for s in shapes]} for n, shapes in obstacles],
         "forces": out_forces,
-        "max_force": max_force,
+        "max_force": max(sizes, default=0.0),
+        "typical_force": statistics.median(sizes) if sizes else 0.0,
     }
 
 

@@ -26,7 +26,7 @@ function plural(n, one, many) {
   return `${n} ${n === 1 ? one : many}`;
 }
 
-export function buildControls(data, timeline, { onTime, onForces, forceLegend }) {
+export function buildControls(data, timeline, { onTime, onForces, onForceScale, forceLegend }) {
   element('style', { textContent: STYLE }, document.head);
 
   const title = element('div', { className: 'lwr-title' }, document.body);
@@ -44,7 +44,10 @@ export function buildControls(data, timeline, { onTime, onForces, forceLegend })
     const box = element('input', { id: 'lwr-forces', type: 'checkbox', checked: true }, label);
     label.append(' forces');
     box.addEventListener('change', () => onForces(box.checked));
-    element('span', { className: 'lwr-legend', textContent: forceLegend }, bar);
+    const scale = element('select', { id: 'lwr-force-scale', title: 'length of the force arrows' }, bar);
+    for (const s of [0.25, 0.5, 1, 2, 4]) element('option', { value: String(s), textContent: `arrows ${s}\u00d7`, selected: s === 1 }, scale);
+    const legend = element('span', { className: 'lwr-legend', textContent: forceLegend }, bar);
+    scale.addEventListener('change', () => { legend.textContent = onForceScale(Number(scale.value)); });
   }
 
   const digits = timeline.stop - timeline.start < 10 ? 3 : 2;

@@ -4,7 +4,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { Timeline } from './timeline.js';
-import { shapeObject, COLORS } from './shapes.js';
+import { shapeObject, ForceArrow, COLORS } from './shapes.js';
 import { buildControls } from './controls.js';
 
 THREE.Object3D.DEFAULT_UP.set(0, 0, 1);
@@ -16,6 +16,10 @@ function fail(message) {
   box.textContent = message;
   document.body.appendChild(box);
   throw new Error(message);
+}
+
+function formatForce(newtons) {
+  return newtons >= 100 ? `${Math.round(newtons)} N` : `${newtons.toPrecision(2)} N`;
 }
 
 function readData() {
@@ -102,17 +106,21 @@ function main() {
     return group;
   });
 
-  // Force arrows, scaled so that the largest force of the run is 0.4 m long.
-  const forceScale = data.max_force > 0 ? 0.4 / data.max_force : 0;
+  // Force arrows: the run's median force is 0.15 m long (the page's scale choice multiplies
+  // that); impacts can be a hundred times the resting forces, so longer arrows are cut at
+  // MAX_ARROW and drawn without their head's full size.
+  const MAX_ARROW = 0.6;
+  const baseScale = data.typical_force > 0 ? 0.15 / data.typical_force : 0;
+  let forceScale = baseScale;
   const arrows = data.forces.map(() => {
-    const arrow = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.1, COLORS.force);
+    const arrow = new ForceArrow();
     arrow.visible = false;
     scene.add(arrow);
     return arrow;
   });
 
   const camera = new THREE.PerspectiveCamera(40, window.innerWidth / window.innerHeight, 0.01, 100);
-  camera.position.copy(center).add(new THREE.Vector3(0.9, -2.2, 0.9).normalize().multiplyScalar(2.9 * radius));
+  camera.position.copy(center).add(new THREE.Vector3(0.9, -2.2, 0.9).normalize().multiplyScalar(2.4 * radius));
   const orbit = new OrbitControls(camera, renderer.domElement);
   orbit.target.copy(center);
   orbit.enableDamping = true;
@@ -131,12 +139,10 @@ function main() {
     arrows.forEach((arrow, i) => {
       timeline.arrow(data.forces[i].arrows, at, arrowState);
       const size = arrowState.force.length();
-      const length = size * forceScale;
+      const length = Math.min(size * forceScale, MAX_ARROW);
       arrow.visible = showForces && length > 1e-3;
       if (!arrow.visible) return;
-      arrow.position.copy(arrowState.origin);
-      arrow.setDirection(arrowState.force.divideScalar(size));
-      arrow.setLength(length, Math.min(0.05, 0.35 * length), Math.min(0.03, 0.2 * length));
+      arrow.set(arrowState.origin, arrowState.force.divideScalar(size), length);
     });
   }
 
@@ -144,8 +150,12 @@ function main() {
   const ui = buildControls(data, timeline, {
     onTime: applyTime,
     onForces: (on) => { showForces = on; applyTime(timeline.time); },
-    forceLegend: forceScale > 0 ? `force arrows: 0.1 m = ${(0.1 / forceScale).toPrecision(3)} N` : '',
+    onForceScale: (factor) => { forceScale = baseScale * factor; applyTime(timeline.time); return forceLegend(); },
+    forceLegend: forceLegend(),
   });
+  function forceLegend() {
+    return forceScale > 0 ? `0.1 m = ${formatForce(0.1 / forceScale)}, cut at ${MAX_ARROW} m` : '';
+  }
 
   const hash = /(?:^#|&)t=([0-9.eE+-]+)/.exec(window.location.hash);
   timeline.seek(hash ? Number(hash[1]) : timeline.start);
@@ -182,6 +192,7 @@ function main() {
     play() { timeline.play(); ui.refresh(); },
     pause() { timeline.pause(); ui.refresh(); },
     setSpeed(s) { timeline.speed = s; ui.refresh(); },
+    get forceScale() { return forceScale; },
     rendered() { return new Promise((resolve) => waiting.push(resolve)); },
     bodies: data.bodies.map((b) => b.name),
   };

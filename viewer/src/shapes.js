@@ -65,3 +65,31 @@ export function shapeObject(shape, role, around) {
   object.add(mesh);
   return object;
 }
+
+/// A contact force arrow: a shaft and a cone of a few millimetres, drawn over everything (a
+/// contact force starts where two bodies touch, inside one of them), along +y of its group
+/// before it is pointed.
+export class ForceArrow extends THREE.Group {
+  constructor() {
+    super();
+    const material = new THREE.MeshBasicMaterial({ color: COLORS.force, depthTest: false, transparent: true, opacity: 0.9 });
+    this.shaft = new THREE.Mesh(new THREE.CylinderGeometry(1, 1, 1, 12).translate(0, 0.5, 0), material);
+    this.head = new THREE.Mesh(new THREE.ConeGeometry(1, 1, 16).translate(0, -0.5, 0), material);
+    for (const part of [this.shaft, this.head]) {
+      part.renderOrder = 1;
+      this.add(part);
+    }
+    this._y = new THREE.Vector3(0, 1, 0);
+  }
+
+  /// Points the arrow from `origin` along the unit vector `direction`, `length` [m] long.
+  set(origin, direction, length) {
+    const head = Math.min(0.05, 0.35 * length);
+    const radius = Math.min(0.008, 0.08 * length);
+    this.position.copy(origin);
+    this.quaternion.setFromUnitVectors(this._y, direction);
+    this.shaft.scale.set(radius, length - head, radius);
+    this.head.scale.set(2.2 * radius, head, 2.2 * radius);
+    this.head.position.set(0, length, 0);
+  }
+}
