@@ -156,9 +156,11 @@ def build(result, robot=None, scene=None, system=None, contact_instance=None, ar
         for k, link in enumerate(robot.links, start=1):
             track = arm_track(k)
             if track is None:
-                raise ReplayError("%s: no pose of link %d ('%s'): expected the columns %s ... %s"
+                hint = "" if arm is not None else (" (no instance has link poses; if other FMUs move the bodies, "
+                                                   "pass the system with --system)")
+                raise ReplayError("%s: no pose of link %d ('%s'): expected the columns %s ... %s%s"
                                   % (result.source, k, link.name, qualified(arm or "", "link[%d].p[1]" % k),
-                                     qualified(arm or "", "link[%d].quat[4]" % k)))
+                                     qualified(arm or "", "link[%d].quat[4]" % k), hint))
             bodies.append((link.name, "robot", link.shapes, track, None))
     if not bodies:
         raise ReplayError("%s: nothing moves in this replay: no body poses found (columns like link[1].p[1], "
