@@ -264,8 +264,8 @@ def plot_angles(recording, results, path, span=None):
     axes[0].legend(loc="upper right", fontsize=8, ncol=3)
     axes[-1].set_xlabel("t [s]")
     horizon = max(next(iter(results.values())).horizons)
-    fig.suptitle(f"Joint angles, {recording.name()}: measured, and the FMU run open loop for {horizon} s from the "
-                 f"measured state with the measured torques")
+    fig.suptitle(f"Joint angles, {recording.name()}: measured, and the FMU open loop for {horizon} s\n"
+                 f"from the measured state, fed the measured torques")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -281,12 +281,15 @@ def plot_errors(recording, results, path):
     joints = recording.joints
     fig, axes = plt.subplots(1, joints, figsize=(2.2 * joints, 3.2), sharey=True)
     for j, ax in enumerate(axes):
-        for name, v in results.items():
+        # 'hold' first and thin, so that a configuration with the same errors stays visible on top.
+        for name, v in sorted(results.items(), key=lambda item: item[0] != "hold"):
             if not len(v.errors()):
                 continue
             h = np.array(v.horizons)
-            ax.plot(h, np.degrees(v.median()[:, j]), "o-", color=colours.get(name, "gray"), label=f"{name} median")
-            ax.plot(h, np.degrees(v.percentile95()[:, j]), "s--", color=colours.get(name, "gray"), label=f"{name} 95 %")
+            style = {"color": colours.get(name, "gray"), "lw": 3.0 if name == "hold" else 1.3,
+                     "alpha": 0.35 if name == "hold" else 1.0}
+            ax.plot(h, np.degrees(v.median()[:, j]), "o-", label=f"{name} median", **style)
+            ax.plot(h, np.degrees(v.percentile95()[:, j]), "s--", label=f"{name} 95 %", **style)
         ax.set_yscale("log")
         ax.set_title(f"joint {j + 1}", fontsize=9)
         ax.set_xlabel("horizon [s]", fontsize=8)
