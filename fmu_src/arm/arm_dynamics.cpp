@@ -41,7 +41,7 @@ double ArmDynamics::fastest_joint_rate(const Eigen::Ref<const Eigen::VectorXd>& 
       damping += J.limit.damping;
       stiffness = J.limit.stiffness;
     }
-    const double D = ws_.D[j];
+    const double D = 1.0 / ws_.D_inverse[j];  // the joint's articulated inertia, S^T IA S
     const double rate = std::max(std::sqrt(stiffness / D), damping / D);
     if (rate > fastest) {
       fastest = rate;
