@@ -57,8 +57,8 @@ def _floats(text, count, where):
         values = [float(x) for x in (text or "").split()]
     except ValueError:
         raise DescriptionError(f"{where}: '{text}' is not {count} numbers") from None
-    if len(values) != count:
-        raise DescriptionError(f"{where}: '{text}' is not {count} numbers")
+    if len(values) != count or not all(np.isfinite(values)):
+        raise DescriptionError(f"{where}: '{text}' is not {count} finite numbers")
     return np.array(values)
 
 
@@ -68,6 +68,29 @@ def _rpy(r, p, y):
     return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
                      [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
                      [-sp, cp * sr, cp * cr]])
+
+
+def _number(element, attribute, where, default=None):
+    """A finite number from an attribute (default when absent, if one is given)."""
+    text = element.get(attribute)
+    if text is None:
+        if default is None:
+            raise DescriptionError(f"{where}: no attribute '{attribute}'")
+        return default
+    try:
+        value = float(text)
+    except ValueError:
+        raise DescriptionError(f"{where}: {attribute}=\"{text}\" is not a number") from None
+    if not np.isfinite(value):
+        raise DescriptionError(f"{where}: {attribute}=\"{text}\" is not finite")
+    return value
+
+
+def _link_of(joint, tag, where):
+    e = joint.find(tag)
+    if e is None or not e.get("link"):
+        raise DescriptionError(f"{where}: no <{tag} link=...>")
+    return e.get("link")
 
 
 def _origin(element, where):
@@ -99,15 +122,22 @@ def read_urdf(path):
         i = inertial.find("inertia")
         if m is None or i is None:
             raise DescriptionError(f"{where}: needs <mass> and <inertia>")
-        mass = float(m.get("value"))
-        I = np.array([[float(i.get("ixx", 0)), float(i.get("ixy", 0)), float(i.get("ixz", 0))],
-                      [float(i.get("ixy", 0)), float(i.get("iyy", 0)), float(i.get("iyz", 0))],
-                      [float(i.get("ixz", 0)), float(i.get("iyz", 0)), float(i.get("izz", 0))]])
+        mass = _number(m, "value", where + " <mass>")
+        if mass < 0.0:
+            raise DescriptionError(f"{where} <mass>: negative mass {mass}")
+        c = {k: _number(i, k, where + " <inertia>", 0.0) for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")}
+        I = np.array([[c["ixx"], c["ixy"], c["ixz"]], [c["ixy"], c["iyy"], c["iyz"]], [c["ixz"], c["iyz"], c["izz"]]])
         links[name] = (mass, p, R @ I @ R.T)
     children = {}
     has_parent = set()
     for j in root.findall("joint"):
-        parent, child = j.find("parent").get("link"), j.find("child").get("link")
+        where = f"{path}: <joint name=\"{j.get('name')}\">"
+        parent, child = _link_of(j, "parent", where), _link_of(j, "child", where)
+        for link in (parent, child):
+            if link not in links:
+                raise DescriptionError(f"{where}: no <link name=\"{link}\">")
+        if child in has_parent:
+            raise DescriptionError(f"{where}: link '{child}' already has a parent joint")
         children.setdefault(parent, []).append(j)
         has_parent.add(child)
     roots = [n for n in links if n not in has_parent]
@@ -131,7 +161,7 @@ def read_urdf(path):
         if not kids or kids[0].get("type") != "fixed":
             # The current body is complete (the base's inertia never matters).
             if chain.joints:
-                chain.bodies.append(_combine(body_name, pending))
+                chain.bodies.append(_combine(body_name, pending, f"{path}: <link name=\"{body_name}\">"))
             if not kids:
                 break
         j = kids[0]
@@ -147,15 +177,21 @@ def read_urdf(path):
             raise DescriptionError(f"{where}: type '{kind}' is not supported here (revolute, continuous, fixed)")
         axis_e = j.find("axis")
         axis = _floats(axis_e.get("xyz"), 3, where + " <axis>") if axis_e is not None else np.array([1.0, 0, 0])
+        if not np.linalg.norm(axis) > 0.0:
+            raise DescriptionError(f"{where} <axis>: a zero axis")
         axis = axis / np.linalg.norm(axis)
         dyn = j.find("dynamics")
         lim = j.find("limit")
-        lower = float(lim.get("lower", 0)) if lim is not None and kind == "revolute" else 0.0
-        upper = float(lim.get("upper", 0)) if lim is not None and kind == "revolute" else 0.0
+        has_limits = lim is not None and kind == "revolute"
+        damping = _number(dyn, "damping", where + " <dynamics>", 0.0) if dyn is not None else 0.0
+        friction = _number(dyn, "friction", where + " <dynamics>", 0.0) if dyn is not None else 0.0
+        if damping < 0.0 or friction < 0.0:
+            raise DescriptionError(f"{where} <dynamics>: negative damping or friction")
         chain.joints.append(Joint(
             name=j.get("name"), R_parent_joint=R_body_link @ R, p_parent_joint=R_body_link @ p + p_body_link,
-            axis=axis, damping=float(dyn.get("damping", 0)) if dyn is not None else 0.0,
-            friction=float(dyn.get("friction", 0)) if dyn is not None else 0.0, lower=lower, upper=upper))
+            axis=axis, damping=damping, friction=friction,
+            lower=_number(lim, "lower", where + " <limit>", 0.0) if has_limits else 0.0,
+            upper=_number(lim, "upper", where + " <limit>", 0.0) if has_limits else 0.0))
         link = j.find("child").get("link")
         body_name = link
         R_body_link, p_body_link = np.eye(3), np.zeros(3)
@@ -165,11 +201,11 @@ def read_urdf(path):
     return chain
 
 
-def _combine(name, parts):
+def _combine(name, parts, where):
     """One rigid body from point masses with inertias about their CoMs (parallel axis theorem)."""
     mass = sum(m for m, _, _ in parts)
     if not mass > 0.0:
-        raise DescriptionError(f"link '{name}': a moving body needs a positive mass")
+        raise DescriptionError(f"{where}: a moving body needs an <inertial> with a positive mass")
     com = sum(m * c for m, c, _ in parts) / mass
     I = np.zeros((3, 3))
     for m, c, Ic in parts:

@@ -40,6 +40,7 @@ set(suite ${CMAKE_CURRENT_SOURCE_DIR}/test_identification.py)
 set(cases
   RneaMatchesPhysics
   RecordingReader
+  RobotDescription
   FrictionFit
   SyntheticIdentification
   RealRecordings

@@ -203,6 +203,44 @@ class RecordingReader(unittest.TestCase):
         self.assert_refused(os.path.join(self.tmp.name, "absent.csv"), "absent.csv", "cannot read")
 
 
+class RobotDescription(unittest.TestCase):
+    """The scripts' URDF reader refuses what it cannot use, naming the element."""
+
+    def assert_refused(self, body, *fragments):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "bad.urdf")
+            with open(path, "w") as f:
+                f.write(body)
+            with self.assertRaises(lwr_dynamics.DescriptionError) as caught:
+                lwr_dynamics.read_urdf(path)
+        for fragment in (path,) + fragments:
+            self.assertIn(fragment, str(caught.exception))
+
+    def test_bad_descriptions(self):
+        link_b = '<link name="b"><inertial><mass value="{m}"/><inertia ixx="1" iyy="1" izz="1"/></inertial></link>'
+        joint = '<joint name="j" type="{t}"><parent link="a"/><child link="{c}"/>{extra}</joint>'
+
+        def robot(m="1", t="revolute", c="b", extra=""):
+            return f'<robot name="r"><link name="a"/>{link_b.format(m=m)}{joint.format(t=t, c=c, extra=extra)}</robot>'
+        self.assert_refused("not xml", "syntax error")
+        self.assert_refused(robot(m="x"), '<link name="b"> <inertial> <mass>', 'value="x" is not a number')
+        self.assert_refused(robot(m="0"), '<link name="b">', "positive mass")
+        self.assert_refused(robot(c="c"), '<joint name="j">', 'no <link name="c">')
+        self.assert_refused(robot(t="prismatic"), "type 'prismatic' is not supported")
+        self.assert_refused(robot(extra='<axis xyz="0 0 0"/>'), "a zero axis")
+        self.assert_refused(robot(extra='<axis xyz="0 1"/>'), "is not 3 finite numbers")
+        self.assert_refused(robot(extra='<dynamics damping="-1"/>'), "negative damping")
+        self.assert_refused(robot(extra='<origin xyz="0 0 nan"/>'), "<origin xyz>")
+        # ... and the same robot without the faults is read.
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "good.urdf")
+            with open(path, "w") as f:
+                f.write(robot(extra='<dynamics damping="0.5" friction="0.2"/>'))
+            chain = lwr_dynamics.read_urdf(path)
+        self.assertEqual(chain.dof, 1)
+        self.assertEqual((chain.joints[0].damping, chain.joints[0].friction), (0.5, 0.2))
+
+
 class FrictionFit(unittest.TestCase):
     """The bounded linear fit on residuals made by the friction model itself."""
 
