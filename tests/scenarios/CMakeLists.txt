@@ -1,0 +1,41 @@
+# The validation scenarios of resources/scenarios/, run with the master (lwr-cosim), and
+# their tests (one per scenario; the whole set takes about a minute).
+#
+# lwr_scenarios (in ALL) copies resources/scenarios/ to <build>/scenarios/, where each .ssd
+# finds its FMUs as ../fmus/<modelIdentifier>.fmu; scripts/run_scenario runs them from there.
+set(needed MassSpringDamper_fmu ContactWorld_fmu LwrArm_fmu)
+foreach(target IN LISTS needed ITEMS lwr-cosim lwr_fmu_test_support)
+  if(NOT TARGET ${target})
+    message(STATUS "tests/scenarios: no ${target} in this build tree; the scenarios are not set up")
+    return()
+  endif()
+endforeach()
+
+file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/scenarios/*)
+set(scenario_dir ${CMAKE_BINARY_DIR}/scenarios)
+set(stamp ${CMAKE_CURRENT_BINARY_DIR}/scenarios.stamp)
+add_custom_command(OUTPUT ${stamp}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${scenario_dir}
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/resources/scenarios ${scenario_dir}
+  COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
+  DEPENDS ${scenario_files}
+  COMMENT "Copying the scenarios to ${scenario_dir}"
+  VERBATIM)
+add_custom_target(lwr_scenarios ALL DEPENDS ${stamp})
+
+add_library(lwr_scenario_run STATIC scenario_run.cpp)
+target_link_libraries(lwr_scenario_run PUBLIC lwr_fmu_test_support)
+target_include_directories(lwr_scenario_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lwr_scenario_run PRIVATE
+  LWR_SCENARIO_DIR="${scenario_dir}"
+  LWR_SCENARIO_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/results"
+  LWR_COSIM_EXE="$<TARGET_FILE:lwr-cosim>")
+target_compile_options(lwr_scenario_run PRIVATE -Wall -Wextra)
+
+foreach(name test_mass_spring test_newtons_cradle test_arm_motions test_arm_on_table)
+  add_executable(scenario_${name} ${name}.cpp)
+  target_link_libraries(scenario_${name} PRIVATE lwr_scenario_run GTest::gtest_main)
+  target_compile_options(scenario_${name} PRIVATE -Wall -Wextra)
+  add_dependencies(scenario_${name} lwr_scenarios lwr-cosim ${needed})
+  gtest_discover_tests(scenario_${name} TEST_PREFIX "scenario." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+endforeach()
