@@ -108,6 +108,13 @@ def make_configuration(name, chain, identified_path, velocity_scale):
     raise ValueError(f"unknown configuration '{name}' (one of {', '.join(CONFIGURATIONS)})")
 
 
+def configuration_from_json(name, entry):
+    """The Configuration a validation JSON (results_json()) recorded under a name."""
+    if entry.get("parameters") is None:
+        raise ValueError(f"configuration '{name}' was not run through the FMU")
+    return Configuration(name, dict(entry["parameters"]), np.array(entry["torque_offset_N_m"], dtype=float))
+
+
 def window_starts(recording, spacing, longest_horizon, start=None, stop=None):
     """Sample indices where windows start: the first sample at or after each multiple of
     `spacing` from `start`, while the window ends inside the recording (and starts before `stop`)."""
@@ -205,12 +212,17 @@ def validate(fmu_path, recording, configurations, horizons=DEFAULT_HORIZONS, spa
     return results
 
 
-def results_json(recording, results, settings):
+def results_json(recording, results, settings, configurations):
+    """The statistics, with what each configuration told the FMU (so that the same run can be
+    repeated after the URDF's or the FMU's defaults have changed)."""
     out = {"recording": recording.name(), "recording_sha256": identify_friction.sha256(recording.path),
            "settings": settings, "configurations": {}}
+    told = {c.name: c for c in configurations}
     for name, v in results.items():
         e = v.errors()
         out["configurations"][name] = {
+            "parameters": told[name].parameters if name in told else None,
+            "torque_offset_N_m": told[name].offset.tolist() if name in told else None,
             "windows": len(v.windows),
             "failed_windows": [{"t0_s": w.t0, "reason": w.failure} for w in v.failures()],
             "horizons_s": list(v.horizons),
@@ -398,7 +410,7 @@ def main(argv=None):
                     "identified": os.path.relpath(args.identified, lwr_data.project_root())
                     if "identified" in args.configurations else None}
         with open(args.output, "w") as f:
-            json.dump(results_json(recording, results, settings), f, indent=2)
+            json.dump(results_json(recording, results, settings, configurations), f, indent=2)
             f.write("\n")
         print(f"\nwrote {args.output}")
     if args.plot_dir:

@@ -456,11 +456,13 @@ class ValidationShortWindow(unittest.TestCase):
         fmu = require_fmu(self)
         with open(VALIDATION) as f:
             reported = json.load(f)
-        chain = lwr_dynamics.read_urdf(URDF)
         r2 = lwr_data.read_recording(paths[1])
         horizons = tuple(reported["configurations"]["identified"]["horizons_s"])
         settings = reported["settings"]
-        configurations = [validate_fmu.make_configuration(name, chain, IDENTIFIED, 0.05) for name in ("identified", "urdf")]
+        # What the reported run told the FMU, not what the URDF says now: its <dynamics> may since
+        # have become the identified values.
+        configurations = [validate_fmu.configuration_from_json(name, reported["configurations"][name])
+                          for name in ("identified", "urdf")]
         results = validate_fmu.validate(fmu, r2, configurations, horizons, spacing=settings["spacing_s"],
                                         step=settings["step_s"], solver=settings["solver"],
                                         tolerance=settings["relative_tolerance"], start=8.0, stop=10.0)
@@ -472,7 +474,7 @@ class ValidationShortWindow(unittest.TestCase):
             median = v.median()
             self.assertTrue(np.all(median <= p95), f"{name}: median of the short stretch\n{median}\nabove the reported "
                                                    f"95th percentile\n{p95}")
-        # The identified friction predicts the big joints better than the URDF's 10 N m
+        # The identified friction predicts the big joints better than the source URDF's 10 N m
         # Coulomb friction, which holds the arm still (its errors are those of 'hold').
         ident, urdf = results["identified"].median(), results["urdf"].median()
         self.assertTrue(np.all(ident[0, :4] < urdf[0, :4]), f"0.1 s medians: identified {ident[0]}, urdf {urdf[0]}")
