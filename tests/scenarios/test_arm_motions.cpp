@@ -1,15 +1,18 @@
 // Scenarios arm_motion{1,2}_{cvode,rk4} (report 6.1): the arm's two open-loop torque
-// motions with CVODE BDF (relative tolerance 1e-8) and with classical RK4 (0.1 ms steps).
+// motions with CVODE BDF (relative tolerance 1e-8, the reference) and with classical RK4
+// (0.1 ms steps), both at 1 ms communication steps, with the benchmark's viscous joint
+// friction (1 N.m.s/rad) and the joint-limit walls.
 //
-// What can be compared: the unactuated joints of the arm make it a chaotic multiple pendulum
-// once it hits a joint-limit wall (a 1e4 N.m/rad spring that throws the links back within
-// milliseconds). Until then the motion is smooth and both solvers must give the same
-// trajectory; after it, CVODE at 1e-6 and at 1e-8 drift apart as fast as CVODE and RK4 do,
-// so differences there are sensitivity, not solver error. So the test compares the runs up to
-// the first wall contact, with a bound of 1e-3 rad/s: CVODE's own error at its default
-// tolerance 1e-6 over that interval (2e-3 and 9e-4 rad/s against 1e-8, measured), while RK4
-// and CVODE at 1e-8 agree to 2e-4 and 8e-5. It also checks that both runs stay finite to the
-// end (the default steps are stable), and that they see the first wall contact at the same time.
+// Until a joint first reaches a limit the motion is smooth and the two must give the same
+// trajectory: the bound 1e-3 rad/s is the error of CVODE itself at its default tolerance 1e-6
+// over that interval (1e-4 and 1e-3 rad/s against 1e-8 in motions 1 and 2, measured); RK4
+// agrees with the reference to 2e-5 and 8e-5. A wall contact switches its damper on and off
+// within milliseconds, where a fixed-step method is only first-order accurate, and later
+// differences grow from there. Over the whole 5 s the test bounds |q_RK4 - q_CVODE| by the
+// measured worst case with a factor of two: 0.3 rad in motion 1 (0.14 measured; its link 7,
+// 4e-4 kg.m2 under 50 N.m, hits its walls at up to 50 rad/s), 3e-3 rad in motion 2 (1.7e-3;
+// CVODE at 1e-6 is 2.7e-3 off). RK4 at the report's 1 ms step fails both (3.2 and 9.6e-3
+// rad). Both runs must reach 5 s with finite values: the default steps are stable.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +22,7 @@
 namespace lwr::scenarios {
 namespace {
 
-void compare_solvers(const std::string& motion) {
+void compare_solvers(const std::string& motion, double whole_run_bound) {
   const Result cvode = run_scenario(motion + "_cvode");
   const Result rk4 = run_scenario(motion + "_rk4");
   ASSERT_EQ(cvode.rows(), 5001u);
@@ -49,14 +52,21 @@ void compare_solvers(const std::string& motion) {
     }
   EXPECT_LT(worst_qd, 1e-3) << "up to t = " << cvode["time"][wall];
   EXPECT_LT(worst_q, 1e-4) << "up to t = " << cvode["time"][wall];
+  double worst_q_run = 0.0;
+  for (std::size_t i = 0; i < cvode.rows(); ++i)
+    for (int j = 1; j <= 7; ++j) {
+      const std::string q = "arm.q[" + std::to_string(j) + "]";
+      worst_q_run = std::max(worst_q_run, std::abs(cvode[q][i] - rk4[q][i]));
+    }
+  EXPECT_LT(worst_q_run, whole_run_bound);
   // The torques did what they should: motion 1 drives joint 1 on [0, 1) s, motion 2 joint 2.
   const std::string driven = motion == "arm_motion1" ? "arm.qd[1]" : "arm.qd[2]";
   EXPECT_GT(std::abs(cvode[driven][wall - 1]), 1.0);
 }
 
-TEST(ArmMotions, Motion1CvodeAndRk4AgreeUntilTheFirstWall) { compare_solvers("arm_motion1"); }
+TEST(ArmMotions, Motion1CvodeAndRk4Agree) { compare_solvers("arm_motion1", 0.3); }
 
-TEST(ArmMotions, Motion2CvodeAndRk4AgreeUntilTheFirstWall) { compare_solvers("arm_motion2"); }
+TEST(ArmMotions, Motion2CvodeAndRk4Agree) { compare_solvers("arm_motion2", 3e-3); }
 
 }  // namespace
 }  // namespace lwr::scenarios
