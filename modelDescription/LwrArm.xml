@@ -779,60 +779,60 @@
       <Integer/>
     </ScalarVariable>
     <!-- 171 -->
-    <ScalarVariable name="damping[1]" valueReference="1001" description="viscous joint friction" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.5"/>
+    <ScalarVariable name="damping[1]" valueReference="1001" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="RotationalDamping" min="0" start="1.567"/>
     </ScalarVariable>
     <!-- 172 -->
-    <ScalarVariable name="damping[2]" valueReference="1002" description="viscous joint friction" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.5"/>
+    <ScalarVariable name="damping[2]" valueReference="1002" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="RotationalDamping" min="0" start="0"/>
     </ScalarVariable>
     <!-- 173 -->
-    <ScalarVariable name="damping[3]" valueReference="1003" description="viscous joint friction" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.5"/>
+    <ScalarVariable name="damping[3]" valueReference="1003" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="RotationalDamping" min="0" start="0"/>
     </ScalarVariable>
     <!-- 174 -->
-    <ScalarVariable name="damping[4]" valueReference="1004" description="viscous joint friction" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.5"/>
+    <ScalarVariable name="damping[4]" valueReference="1004" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="RotationalDamping" min="0" start="0"/>
     </ScalarVariable>
     <!-- 175 -->
-    <ScalarVariable name="damping[5]" valueReference="1005" description="viscous joint friction" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.5"/>
+    <ScalarVariable name="damping[5]" valueReference="1005" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="RotationalDamping" min="0" start="0"/>
     </ScalarVariable>
     <!-- 176 -->
-    <ScalarVariable name="damping[6]" valueReference="1006" description="viscous joint friction" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.5"/>
+    <ScalarVariable name="damping[6]" valueReference="1006" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="RotationalDamping" min="0" start="0.476"/>
     </ScalarVariable>
     <!-- 177 -->
-    <ScalarVariable name="damping[7]" valueReference="1007" description="viscous joint friction" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.5"/>
+    <ScalarVariable name="damping[7]" valueReference="1007" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="RotationalDamping" min="0" start="0.138"/>
     </ScalarVariable>
     <!-- 178 -->
-    <ScalarVariable name="coulomb[1]" valueReference="1011" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.3"/>
+    <ScalarVariable name="coulomb[1]" valueReference="1011" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.439"/>
     </ScalarVariable>
     <!-- 179 -->
-    <ScalarVariable name="coulomb[2]" valueReference="1012" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.3"/>
+    <ScalarVariable name="coulomb[2]" valueReference="1012" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.58"/>
     </ScalarVariable>
     <!-- 180 -->
-    <ScalarVariable name="coulomb[3]" valueReference="1013" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.3"/>
+    <ScalarVariable name="coulomb[3]" valueReference="1013" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.631"/>
     </ScalarVariable>
     <!-- 181 -->
-    <ScalarVariable name="coulomb[4]" valueReference="1014" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.3"/>
+    <ScalarVariable name="coulomb[4]" valueReference="1014" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.257"/>
     </ScalarVariable>
     <!-- 182 -->
-    <ScalarVariable name="coulomb[5]" valueReference="1015" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.3"/>
+    <ScalarVariable name="coulomb[5]" valueReference="1015" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.854"/>
     </ScalarVariable>
     <!-- 183 -->
-    <ScalarVariable name="coulomb[6]" valueReference="1016" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.3"/>
+    <ScalarVariable name="coulomb[6]" valueReference="1016" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.115"/>
     </ScalarVariable>
     <!-- 184 -->
-    <ScalarVariable name="coulomb[7]" valueReference="1017" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.3"/>
+    <ScalarVariable name="coulomb[7]" valueReference="1017" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.033"/>
     </ScalarVariable>
     <!-- 185 -->
     <ScalarVariable name="coulomb_velocity_scale" valueReference="1020" description="rate below which Coulomb friction acts as a viscous damper (coulomb / scale)" causality="parameter" variability="tunable" initial="exact">

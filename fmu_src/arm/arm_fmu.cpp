@@ -77,10 +77,21 @@ struct Values {
 };
 static_assert(std::is_trivially_copyable_v<Values>);
 
-/// Default friction: small, of the size the real arm's torque residuals leave room for (see
-/// resources/README.md); the identification (issue 7) replaces them with fitted values.
-constexpr double kDefaultViscous = 0.5;   // [N.m.s/rad]
-constexpr double kDefaultCoulomb = 0.3;   // [N.m]
+/// Default joint friction, identified from the real arm: FloBaRoID KUKA/HW measurements_1 by
+/// scripts/identify_friction.py (bounded least squares on the inverse-dynamics residual,
+/// Coulomb with this FMU's tanh at 0.05 rad/s); provenance in
+/// resources/identified/lwr4plus_friction.json, the fit in docs/identification.md. On the other
+/// recording it lowers the RMS torque error per joint from 0.28-1.27 N.m to 0.24-0.63 N.m.
+/// An interface built for another number of joints gets the mean of these on every joint.
+std::vector<double> default_friction(bool coulomb) {
+  static constexpr double kViscous[] = {1.567, 0.0, 0.0, 0.0, 0.0, 0.476, 0.138};      // [N.m.s/rad]
+  static constexpr double kCoulomb[] = {0.439, 0.580, 0.631, 0.257, 0.854, 0.115, 0.033};  // [N.m]
+  const double* v = coulomb ? kCoulomb : kViscous;
+  if (kJoints == 7) return std::vector<double>(v, v + 7);
+  double mean = 0.0;
+  for (int j = 0; j < 7; ++j) mean += v[j] / 7.0;
+  return std::vector<double>(kJoints, mean);
+}
 
 std::string link_name(int k, const char* part, int i) {
   return "link[" + std::to_string(k) + "]." + part + "[" + std::to_string(i) + "]";
@@ -173,9 +184,10 @@ class ArmModel final : public fmu::Model {
         .description("forward-dynamics evaluations of the last communication step");
 
     t.real_array("damping", 1001, v.damping, kJoints).parameter().tunable().declared_type("RotationalDamping").min(0.0)
-        .start(kDefaultViscous).description("viscous joint friction");
+        .starts(default_friction(false)).description("viscous joint friction (identified on the real arm)");
     t.real_array("coulomb", 1011, v.coulomb, kJoints).parameter().tunable().declared_type("Torque").min(0.0)
-        .start(kDefaultCoulomb).description("Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale)");
+        .starts(default_friction(true))
+        .description("Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)");
     t.real("coulomb_velocity_scale", 1020, &v.coulomb_velocity_scale).parameter().tunable().declared_type("AngularVelocity")
         .min(1e-6).start(0.05).description("rate below which Coulomb friction acts as a viscous damper (coulomb / scale)");
     t.real("limit_stiffness", 1021, &v.limit_stiffness).parameter().tunable().unit("N.m/rad").min(0.0).start(kDefaultWallStiffness)

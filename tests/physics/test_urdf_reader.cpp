@@ -20,8 +20,8 @@ TEST(UrdfReader, ReadsTheArm) {
   EXPECT_EQ(a2.axis, Vec3(0, -1, 0));
   EXPECT_DOUBLE_EQ(a2.origin.p.z(), 0.2005);
   EXPECT_DOUBLE_EQ(a2.upper, 2.0943951023931953);
-  EXPECT_DOUBLE_EQ(a2.damping, 1.0);
-  EXPECT_DOUBLE_EQ(a2.friction, 10.0);
+  EXPECT_DOUBLE_EQ(a2.damping, 0.0);     // identified (resources/identified/)
+  EXPECT_DOUBLE_EQ(a2.friction, 0.58);
   const auto* l1 = d.find_link("lwr_1_link");
   ASSERT_TRUE(l1 && l1->inertial);
   EXPECT_DOUBLE_EQ(l1->inertial->mass, 2.35);
@@ -35,10 +35,40 @@ TEST(UrdfReader, ReadsTheArm) {
   EXPECT_NEAR(total, 15.1, 1e-12);
 }
 
-TEST(UrdfReader, MatchesTheSharedReferenceCopy) {
+TEST(UrdfReader, MatchesTheSharedReferenceCopyButForTheIdentifiedFriction) {
   const std::string shared = std::string(LWR_SHARED_DIR) + "/robot/kuka_lwr4plus.urdf";
   if (!std::ifstream(shared)) GTEST_SKIP() << "no shared reference URDF at " << shared;
-  EXPECT_EQ(read_text(shared), read_text(arm_urdf_path())) << "resources/kuka_lwr4plus.urdf differs from " << shared;
+  const RobotDescription ref = read_urdf(shared);
+  const RobotDescription ours = read_urdf(arm_urdf_path());
+  ASSERT_EQ(ours.links.size(), ref.links.size());
+  ASSERT_EQ(ours.joints.size(), ref.joints.size());
+  for (size_t i = 0; i < ref.links.size(); ++i) {
+    const auto& a = ours.links[i];
+    const auto& b = ref.links[i];
+    EXPECT_EQ(a.name, b.name);
+    ASSERT_EQ(a.inertial.has_value(), b.inertial.has_value());
+    if (a.inertial) {
+      EXPECT_EQ(a.inertial->mass, b.inertial->mass) << a.name;
+      EXPECT_EQ(a.inertial->inertia, b.inertial->inertia) << a.name;
+      EXPECT_EQ(a.inertial->origin.p, b.inertial->origin.p) << a.name;
+    }
+    ASSERT_EQ(a.collisions.size(), b.collisions.size()) << a.name;
+    for (size_t k = 0; k < a.collisions.size(); ++k) EXPECT_EQ(a.collisions[k].radius, b.collisions[k].radius);
+  }
+  const double identified_coulomb[] = {0.439, 0.580, 0.631, 0.257, 0.854, 0.115, 0.033};
+  for (size_t i = 0; i < ref.joints.size(); ++i) {
+    const auto& a = ours.joints[i];
+    const auto& b = ref.joints[i];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.origin.p, b.origin.p) << a.name;
+    EXPECT_EQ(a.axis, b.axis) << a.name;
+    EXPECT_EQ(a.lower, b.lower) << a.name;
+    EXPECT_EQ(a.upper, b.upper) << a.name;
+    if (i > 0) {
+      EXPECT_EQ(b.friction, 10.0);  // the source's value, not link-side friction
+      EXPECT_EQ(a.friction, identified_coulomb[i - 1]) << a.name;
+    }
+  }
 }
 
 TEST(UrdfReader, RpyFollowsTheUrdfConvention) {
