@@ -1,18 +1,19 @@
 // Scenarios arm_motion{1,2}_{cvode,rk4} (report 6.1): the arm's two open-loop torque
 // motions with CVODE BDF (relative tolerance 1e-8, the reference) and with classical RK4
-// (0.1 ms steps), both at 1 ms communication steps, with the benchmark's viscous joint
-// friction (1 N.m.s/rad) and the joint-limit walls.
+// (0.05 ms steps), both at 1 ms communication steps, with the benchmark's viscous joint
+// friction (1 N.m.s/rad) and joint-limit walls (1e4 N.m/rad, 10 N.m.s/rad).
 //
 // Until a joint first reaches a limit the motion is smooth and the two must give the same
 // trajectory: the bound 1e-3 rad/s is the error of CVODE itself at its default tolerance 1e-6
-// over that interval (1e-4 and 1e-3 rad/s against 1e-8 in motions 1 and 2, measured); RK4
-// agrees with the reference to 2e-5 and 8e-5. A wall contact switches its damper on and off
-// within milliseconds, where a fixed-step method is only first-order accurate, and later
-// differences grow from there. Over the whole 5 s the test bounds |q_RK4 - q_CVODE| by the
-// measured worst case with a factor of two: 0.3 rad in motion 1 (0.14 measured; its link 7,
-// 4e-4 kg.m2 under 50 N.m, hits its walls at up to 50 rad/s), 3e-3 rad in motion 2 (1.7e-3;
-// CVODE at 1e-6 is 2.7e-3 off). RK4 at the report's 1 ms step fails both (3.2 and 9.6e-3
-// rad). Both runs must reach 5 s with finite values: the default steps are stable.
+// over that interval (1.1e-4 and 1.3e-3 rad/s against 1e-8 in motions 1 and 2, measured);
+// RK4 agrees with the reference to 1.6e-5 and 8.3e-5. A wall contact switches its damper on
+// and off within milliseconds, where a fixed-step method is only first-order accurate, and
+// later differences grow from there. Over the whole 5 s the test bounds |q_RK4 - q_CVODE| by
+// the measured worst case with a factor of two: 0.15 rad in motion 1 (0.066 measured; its
+// link 7, 4e-4 kg.m2 under 50 N.m, hits its walls at up to 50 rad/s; CVODE at 1e-6 is 0.025
+// off), 3e-3 rad in motion 2 (1.5e-3; CVODE at 1e-6: 2.7e-3). RK4 at the report's 1 ms step
+// is 9.6e-3 rad off in motion 2 and is stopped by the arm FMU's step check in motion 1. Both
+// runs must reach 5 s with finite values: the default steps are stable.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +65,7 @@ void compare_solvers(const std::string& motion, double whole_run_bound) {
   EXPECT_GT(std::abs(cvode[driven][wall - 1]), 1.0);
 }
 
-TEST(ArmMotions, Motion1CvodeAndRk4Agree) { compare_solvers("arm_motion1", 0.3); }
+TEST(ArmMotions, Motion1CvodeAndRk4Agree) { compare_solvers("arm_motion1", 0.15); }
 
 TEST(ArmMotions, Motion2CvodeAndRk4Agree) { compare_solvers("arm_motion2", 3e-3); }
 
