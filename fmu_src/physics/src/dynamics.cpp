@@ -8,6 +8,8 @@
 #include "lwr/physics/dynamics.hpp"
 
 #include <array>
+#include <cstdint>
+#include <cstring>
 #include <utility>
 
 #if defined(__GNUC__) && !defined(__clang__)
@@ -22,16 +24,13 @@ Workspace::Workspace(const SerialChain& chain)
     : X_parent_body(chain.dof()),
       X_world_body(chain.dof()),
       twist(chain.dof()),
-      bias_acceleration(chain.dof()),
+      D_inverse(chain.dof()),
       acceleration(chain.dof()),
       force(chain.dof()),
       articulated(chain.dof()),
-      U(chain.dof()),
-      D_inverse(chain.dof()),
-      u(chain.dof()),
       cos_q(chain.dof()),
       sin_q(chain.dof()),
-      motion(chain.dof()) {}
+      aba(chain.dof()) {}
 
 LWR_FLATTEN void forward_kinematics(const SerialChain& chain, Workspace& ws, ConstVectorRef q, ConstVectorRef qd) {
   const int n = chain.dof();
@@ -126,6 +125,19 @@ LWR_FLATTEN void crba(const SerialChain& chain, Workspace& ws, ConstVectorRef q,
 
 namespace {
 
+/// v = (x, y, z) entry by entry: assigning a braced Vec3 builds a temporary on the stack first.
+LWR_INLINE void set(Vec3& v, double x, double y, double z) {
+  v[0] = x;
+  v[1] = y;
+  v[2] = z;
+}
+
+/// Articulated-inertia blocks like ArticulatedInertia, but left uninitialised: pass 2 writes its
+/// scratch in full, and zeroing it first would cost 27 stores per joint.
+struct InertiaBlocks {
+  Mat3 A, B, C;
+};
+
 /// The parent's articulated inertia before its own projection, IA = (its rigid inertia) +
 /// R I R^T, and its bias wrench pA += R W, for the child's contribution I, W (about the parent
 /// origin, in J's axes) and R the placement rotation.
@@ -133,7 +145,7 @@ namespace {
 /// For an axis-aligned R (index `rotation` in kAxisRotations) the entries only move and change
 /// sign: (R M R^T)(i, j) = sign_i sign_j M(perm_i, perm_j), with every index and sign a constant.
 template <int rotation>
-void add_through_axis_rotation(const ArticulatedInertia& I, const Wrench& W, const RigidBodyInertia& rigid,
+void add_through_axis_rotation(const InertiaBlocks& I, const Wrench& W, const RigidBodyInertia& rigid,
                                ArticulatedInertia& out, Wrench& pA) {
   constexpr AxisRotation R = kAxisRotations.rotation[rotation];
   const Mat3& Io = rigid.rotational;
@@ -142,9 +154,10 @@ void add_through_axis_rotation(const ArticulatedInertia& I, const Wrench& W, con
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 3; ++i) {
       const double sij = R.sign[i] * R.sign[j];
-      out.A(i, j) = Io(i, j) + sij * I.A(R.perm[i], R.perm[j]);
       out.B(i, j) = sij * I.B(R.perm[i], R.perm[j]);
-      out.C(i, j) = sij * I.C(R.perm[i], R.perm[j]);
+      if (i > j) continue;  // A and C are symmetric
+      out.A(i, j) = out.A(j, i) = Io(i, j) + sij * I.A(R.perm[i], R.perm[j]);
+      out.C(i, j) = out.C(j, i) = sij * I.C(R.perm[i], R.perm[j]);
     }
   // The rigid part of B and C: B = [h]x, C = m 1.
   out.B(0, 1) -= h.z();
@@ -163,7 +176,7 @@ void add_through_axis_rotation(const ArticulatedInertia& I, const Wrench& W, con
 }
 
 /// The same for a general placement rotation.
-void add_through_rotation(const Mat3& R, const ArticulatedInertia& I, const Wrench& W, const RigidBodyInertia& rigid,
+void add_through_rotation(const Mat3& R, const InertiaBlocks& I, const Wrench& W, const RigidBodyInertia& rigid,
                           ArticulatedInertia& out, Wrench& pA) {
   out = ArticulatedInertia::from(rigid);
   out.A += detail::rotate_symmetric(R, I.A);
@@ -173,7 +186,7 @@ void add_through_rotation(const Mat3& R, const ArticulatedInertia& I, const Wren
   pA.force += R * W.force;
 }
 
-using AddThroughAxisRotation = void (*)(const ArticulatedInertia&, const Wrench&, const RigidBodyInertia&,
+using AddThroughAxisRotation = void (*)(const InertiaBlocks&, const Wrench&, const RigidBodyInertia&,
                                         ArticulatedInertia&, Wrench&);
 template <int... k>
 constexpr std::array<AddThroughAxisRotation, sizeof...(k)> axis_rotation_kernels(std::integer_sequence<int, k...>) {
@@ -183,7 +196,7 @@ constexpr std::array<AddThroughAxisRotation, sizeof...(k)> axis_rotation_kernels
 /// indirect call instead of a switch or runtime index arithmetic on 27 entries.
 constexpr auto kAddThroughAxisRotation = axis_rotation_kernels(std::make_integer_sequence<int, 24>{});
 
-LWR_INLINE void add_to_parent(const Joint& joint, const ArticulatedInertia& I, const Wrench& W,
+LWR_INLINE void add_to_parent(const Joint& joint, const InertiaBlocks& I, const Wrench& W,
                               const RigidBodyInertia& rigid, ArticulatedInertia& out, Wrench& pA) {
   if (joint.placement_axis_rotation >= 0)
     kAddThroughAxisRotation[joint.placement_axis_rotation](I, W, rigid, out, pA);
@@ -197,7 +210,7 @@ LWR_INLINE void add_to_parent(const Joint& joint, const ArticulatedInertia& I, c
 /// With k1, k2 the other axes in cyclic order, P e_k1 = d e_k2 and P e_k2 = -d e_k1: only the
 /// k1 and k2 rows and columns change (32 flops against 88 for a shift in a general direction).
 template <int k>
-LWR_INLINE void shift_along_axis(double d, ArticulatedInertia& I, Wrench& W) {
+LWR_INLINE void shift_along_axis(double d, InertiaBlocks& I, Wrench& W) {
   constexpr int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
   Mat3& A = I.A;
   Mat3& B = I.B;
@@ -224,7 +237,7 @@ LWR_INLINE void shift_along_axis(double d, ArticulatedInertia& I, Wrench& W) {
 
 /// Shift by r [m] (the child origin relative to the parent origin), one axis at a time: the
 /// shifts compose, and axis-aligned arms have one non-zero component.
-LWR_INLINE void shift_to_parent(const Vec3& r, ArticulatedInertia& I, Wrench& W) {
+LWR_INLINE void shift_to_parent(const Vec3& r, InertiaBlocks& I, Wrench& W) {
   if (r.x() != 0.0) shift_along_axis<0>(r.x(), I, W);
   if (r.y() != 0.0) shift_along_axis<1>(r.y(), I, W);
   if (r.z() != 0.0) shift_along_axis<2>(r.z(), I, W);
@@ -244,13 +257,14 @@ LWR_INLINE XY rotate_z(double c, double s, const XY& v) { return c * v + s * XY(
 
 /// Pass 2 for a revolute joint (S = e_z angular): with U = IA S, D = S^T IA S, u = tau - S^T pA,
 /// the projected inertia Ia = IA - U U^T / D and bias pa = pA + Ia c + U u / D, rotated by Rz(q)
-/// into J's axes (about the child origin).
+/// into J's axes and shifted by d [m] along z (see shift_along_axis()).
 ///
 /// Ia S = 0 exactly, so row and column z of Ia.A and row z of Ia.B vanish: the projection and the
-/// rotation skip them. The rest works on x-y pairs of columns, which Rz(q) mixes.
+/// rotation skip them, and so does the shift along the joint axis, which keeps that pattern. The
+/// rest works on x-y pairs of columns, which Rz(q) mixes.
 LWR_INLINE void project_revolute(const ArticulatedInertia& IA, const Wrench& pA, const Twist& c_bias, double tau_i,
-                                 double c, double s, Wrench& U, double& inv_D, double& u, ArticulatedInertia& I_J,
-                                 Wrench& pa_J) {
+                                 double c, double s, double d, Wrench& U, double& inv_D, double& u,
+                                 InertiaBlocks& I_J, Wrench& pa_J) {
   const XY Um = xy(IA.A, 2);
   const double D = IA.A(2, 2);
   const double Uf0 = IA.B(2, 0), Uf1 = IA.B(2, 1), Uf2 = IA.B(2, 2);
@@ -262,7 +276,7 @@ LWR_INLINE void project_revolute(const ArticulatedInertia& IA, const Wrench& pA,
   const XY a0 = xy(IA.A, 0) - wm * Um.x(), a1 = xy(IA.A, 1) - wm * Um.y();
   const XY b0 = xy(IA.B, 0) - wm * Uf0, b1 = xy(IA.B, 1) - wm * Uf1, b2 = xy(IA.B, 2) - wm * Uf2;
   const XY c0 = xy(IA.C, 0) - wf * Uf0, c1 = xy(IA.C, 1) - wf * Uf1, c2 = xy(IA.C, 2) - wf * Uf2;
-  const double czz = IA.C(2, 2) - Uf2 * iD * Uf2;
+  const double Czz = IA.C(2, 2) - Uf2 * iD * Uf2;
   // pa = pA + Ia c + U u / D, c having no z components (c = T x S qd); S^T pa = S^T pA + u = tau.
   const XY ca = xy(c_bias.angular), cl = xy(c_bias.linear);
   const double uD = u_i * iD;
@@ -271,43 +285,61 @@ LWR_INLINE void project_revolute(const ArticulatedInertia& IA, const Wrench& pA,
   const XY f = xy(pA.force) + XY(b0.x(), b1.x()) * ca.x() + XY(b0.y(), b1.y()) * ca.y() + c0 * cl.x() + c1 * cl.y() +
                XY(Uf0, Uf1) * uD;
   const double fz = pA.force.z() + b2.dot(ca) + c2.dot(cl) + Uf2 * uD;
-  U.moment = {Um.x(), Um.y(), D};
-  U.force = {Uf0, Uf1, Uf2};
+  set(U.moment, Um.x(), Um.y(), D);
+  set(U.force, Uf0, Uf1, Uf2);
   inv_D = iD;
   u = u_i;
   // Into J's axes: Rz M Rz^T, rotating the rows (each column pair), then the x and y columns.
   // The symmetric blocks use the double angle instead: their diagonal mean stays and the
-  // traceless part turns by 2q (c2 = cos 2q, s2 = sin 2q).
+  // traceless part turns by 2q.
   const double cos2 = c * c - s * s, sin2 = 2.0 * c * s;
   const double a_mean = 0.5 * (a0.x() + a1.y()), a_half = 0.5 * (a0.x() - a1.y());
   const double a_d = a_half * cos2 - a1.x() * sin2;
-  I_J.A(0, 0) = a_mean + a_d;
-  I_J.A(1, 1) = a_mean - a_d;
-  I_J.A(0, 1) = I_J.A(1, 0) = a_half * sin2 + a1.x() * cos2;
-  I_J.A(0, 2) = I_J.A(2, 0) = I_J.A(1, 2) = I_J.A(2, 1) = I_J.A(2, 2) = 0.0;
+  double Axx = a_mean + a_d, Ayy = a_mean - a_d, Axy = a_half * sin2 + a1.x() * cos2;
   const XY rb0 = rotate_z(c, s, b0), rb1 = rotate_z(c, s, b1);
-  xy(I_J.B, 0) = c * rb0 - s * rb1;
-  xy(I_J.B, 1) = s * rb0 + c * rb1;
-  xy(I_J.B, 2) = rotate_z(c, s, b2);
-  I_J.B(2, 0) = I_J.B(2, 1) = I_J.B(2, 2) = 0.0;
+  XY Bx = c * rb0 - s * rb1, By = s * rb0 + c * rb1, Bz = rotate_z(c, s, b2);  // x-y rows of B's columns
   const double c_mean = 0.5 * (c0.x() + c1.y()), c_half = 0.5 * (c0.x() - c1.y());
   const double c_d = c_half * cos2 - c1.x() * sin2;
-  I_J.C(0, 0) = c_mean + c_d;
-  I_J.C(1, 1) = c_mean - c_d;
-  I_J.C(0, 1) = I_J.C(1, 0) = c_half * sin2 + c1.x() * cos2;
-  const XY rc2 = rotate_z(c, s, c2);
-  xy(I_J.C, 2) = rc2;
-  I_J.C(2, 0) = rc2.x();
-  I_J.C(2, 1) = rc2.y();
-  I_J.C(2, 2) = czz;
-  const XY rn = rotate_z(c, s, n), rf = rotate_z(c, s, f);
-  pa_J.moment = {rn.x(), rn.y(), tau_i};
-  pa_J.force = {rf.x(), rf.y(), fz};
+  const double Cxx = c_mean + c_d, Cyy = c_mean - c_d, Cxy = c_half * sin2 + c1.x() * cos2;
+  const XY Cz = rotate_z(c, s, c2);  // (C_xz, C_yz)
+  XY nJ = rotate_z(c, s, n);
+  const XY fJ = rotate_z(c, s, f);
+  if (d != 0.0) {
+    // shift_along_axis<2> on the non-zero entries: A first (it needs the B before the shift),
+    // then B's rows x and y gain d (-C_yj, C_xj), and the moment d e_z x F.
+    const double dd = d * d;
+    const double Axx_new = Axx - 2.0 * d * By.x() + dd * Cyy;
+    const double Ayy_new = Ayy + 2.0 * d * Bx.y() + dd * Cxx;
+    Axy += d * (Bx.x() - By.y()) - dd * Cxy;
+    Axx = Axx_new;
+    Ayy = Ayy_new;
+    Bx += d * XY(-Cxy, Cxx);
+    By += d * XY(-Cyy, Cxy);
+    Bz += d * XY(-Cz.y(), Cz.x());
+    nJ += d * XY(-fJ.y(), fJ.x());
+  }
+  I_J.A(0, 0) = Axx;
+  I_J.A(1, 1) = Ayy;
+  I_J.A(0, 1) = I_J.A(1, 0) = Axy;
+  I_J.A(0, 2) = I_J.A(2, 0) = I_J.A(1, 2) = I_J.A(2, 1) = I_J.A(2, 2) = 0.0;
+  xy(I_J.B, 0) = Bx;
+  xy(I_J.B, 1) = By;
+  xy(I_J.B, 2) = Bz;
+  I_J.B(2, 0) = I_J.B(2, 1) = I_J.B(2, 2) = 0.0;
+  I_J.C(0, 0) = Cxx;
+  I_J.C(1, 1) = Cyy;
+  I_J.C(0, 1) = I_J.C(1, 0) = Cxy;
+  xy(I_J.C, 2) = Cz;
+  I_J.C(2, 0) = Cz.x();
+  I_J.C(2, 1) = Cz.y();
+  I_J.C(2, 2) = Czz;
+  set(pa_J.moment, nJ.x(), nJ.y(), tau_i);
+  set(pa_J.force, fJ.x(), fJ.y(), fz);
 }
 
 /// Pass 2 for a prismatic joint (S = e_z linear), in full: U = (B col z, C col z), D = C_zz.
 LWR_INLINE void project_prismatic(const ArticulatedInertia& IA, const Wrench& pA, const Twist& c_bias, double tau_i,
-                                  Wrench& U, double& inv_D, double& u, ArticulatedInertia& Ia, Wrench& pa) {
+                                  Wrench& U, double& inv_D, double& u, InertiaBlocks& Ia, Wrench& pa) {
   U = {IA.B.col(2), IA.C.col(2)};
   inv_D = 1.0 / IA.C(2, 2);
   u = tau_i - pA.force.z();
@@ -318,12 +350,13 @@ LWR_INLINE void project_prismatic(const ArticulatedInertia& IA, const Wrench& pA
       Ia.B(r, k) = IA.B(r, k) - Um[r] * U.force[k];
       Ia.C(r, k) = IA.C(r, k) - Uf[r] * U.force[k];
     }
-  pa = pA + Ia * c_bias + U * (u * inv_D);
+  pa.moment = pA.moment + Ia.A * c_bias.angular + Ia.B * c_bias.linear + U.moment * (u * inv_D);
+  pa.force = pA.force + Ia.B.transpose() * c_bias.angular + Ia.C * c_bias.linear + U.force * (u * inv_D);
 }
 
 /// T x* (M T): the rate of change of a rigid body's momentum M T carried by its own twist T
 /// (about the body origin, in the body frame), written out for M = (I_o, h = m c, m).
-LWR_INLINE Wrench velocity_product_wrench(const RigidBodyInertia& M, const Twist& T) {
+LWR_INLINE void velocity_product_wrench(const RigidBodyInertia& M, const Twist& T, Wrench& W) {
   const double w0 = T.angular[0], w1 = T.angular[1], w2 = T.angular[2];
   const double v0 = T.linear[0], v1 = T.linear[1], v2 = T.linear[2];
   const double h0 = M.first_moment[0], h1 = M.first_moment[1], h2 = M.first_moment[2];
@@ -337,16 +370,18 @@ LWR_INLINE Wrench velocity_product_wrench(const RigidBodyInertia& M, const Twist
   const double P1 = m * v1 - (h2 * w0 - h0 * w2);
   const double P2 = m * v2 - (h0 * w1 - h1 * w0);
   // (w x L + v x P, w x P).
-  Wrench W;
-  W.moment = {(w1 * L2 - w2 * L1) + (v1 * P2 - v2 * P1), (w2 * L0 - w0 * L2) + (v2 * P0 - v0 * P2),
-              (w0 * L1 - w1 * L0) + (v0 * P1 - v1 * P0)};
-  W.force = {w1 * P2 - w2 * P1, w2 * P0 - w0 * P2, w0 * P1 - w1 * P0};
-  return W;
+  set(W.moment, (w1 * L2 - w2 * L1) + (v1 * P2 - v2 * P1), (w2 * L0 - w0 * L2) + (v2 * P0 - v0 * P2),
+      (w0 * L1 - w1 * L0) + (v0 * P1 - v1 * P0));
+  set(W.force, w1 * P2 - w2 * P1, w2 * P0 - w0 * P2, w0 * P1 - w1 * P0);
 }
 
-LWR_INLINE bool is_zero(const Wrench& W) {
-  return W.moment[0] == 0.0 && W.moment[1] == 0.0 && W.moment[2] == 0.0 && W.force[0] == 0.0 &&
-         W.force[1] == 0.0 && W.force[2] == 0.0;
+/// True when every entry is +0.0, tested on the bits (one OR instead of six comparisons): an
+/// idle collision port sends exact zeros. Anything else (-0.0 and NaN included) is transformed.
+LWR_INLINE bool is_exactly_zero(const Wrench& W) {
+  std::uint64_t bits[6];
+  std::memcpy(&bits[0], W.moment.data(), 3 * sizeof(double));
+  std::memcpy(&bits[3], W.force.data(), 3 * sizeof(double));
+  return (bits[0] | bits[1] | bits[2] | bits[3] | bits[4] | bits[5]) == 0;
 }
 
 }  // namespace
@@ -357,71 +392,86 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
   if (n == 0) return;
   const Joint* joints = chain.joints.data();
   const Link* links = chain.links.data();
-  Joint::Motion* motion = ws.motion.data();
+  Workspace::AbaBody* body = ws.aba.data();
   Twist* twist = ws.twist.data();
-  Twist* c_bias = ws.bias_acceleration.data();
-  Twist* accel = ws.acceleration.data();
-  Wrench* pA = ws.force.data();
-  ArticulatedInertia* IA = ws.articulated.data();
-  Wrench* U = ws.U.data();
   double* inv_D = ws.D_inverse.data();
-  double* u = ws.u.data();
   // The joints' motions first: sin and cos are library calls, which would otherwise force the
   // loop below to keep its values in memory.
-  for (int i = 0; i < n; ++i) motion[i] = joints[i].motion(q[i]);
+  for (int i = 0; i < n; ++i) joints[i].motion(q[i], body[i].motion);
   // Pass 1, outward: twists, velocity-product accelerations, rigid-body bias wrenches.
   for (int i = 0; i < n; ++i) {
     const Joint& joint = joints[i];
-    Twist T = i == 0 ? Twist::Zero() : joint.twist_to_child(motion[i], twist[i - 1]);
+    Workspace::AbaBody& b = body[i];
+    Twist T = i == 0 ? Twist::Zero() : joint.twist_to_child(b.motion, twist[i - 1]);
     const double qd_i = qd[i];
     // c = T x (S qd): with S = e_z, (omega x e_z) qd = (omega_y, -omega_x, 0) qd.
     if (joint.type == Joint::Type::Revolute) {
       T.angular.z() += qd_i;
-      c_bias[i].angular = {T.angular.y() * qd_i, -T.angular.x() * qd_i, 0.0};
-      c_bias[i].linear = {T.linear.y() * qd_i, -T.linear.x() * qd_i, 0.0};
+      set(b.c.angular, T.angular.y() * qd_i, -T.angular.x() * qd_i, 0.0);
+      set(b.c.linear, T.linear.y() * qd_i, -T.linear.x() * qd_i, 0.0);
     } else {
       T.linear.z() += qd_i;
-      c_bias[i].angular = Vec3::Zero();
-      c_bias[i].linear = {T.angular.y() * qd_i, -T.angular.x() * qd_i, 0.0};
+      set(b.c.angular, 0.0, 0.0, 0.0);
+      set(b.c.linear, T.angular.y() * qd_i, -T.angular.x() * qd_i, 0.0);
     }
     twist[i] = T;
-    pA[i] = velocity_product_wrench(links[i].inertia, T);
+    velocity_product_wrench(links[i].inertia, T, b.pA);
     // The collision port: a zero wrench (the usual case) needs no transformation.
-    if (f_ext && !is_zero(f_ext[i])) pA[i] -= links[i].external_wrench(f_ext[i]);
+    if (f_ext && !is_exactly_zero(f_ext[i])) b.pA -= links[i].external_wrench(f_ext[i]);
   }
   // Pass 2, inward: articulated inertias and bias wrenches, each joint's free direction
   // projected out before the body is seen through the joint by its parent.
-  IA[n - 1] = ArticulatedInertia::from(links[n - 1].inertia);
+  {
+    // The tip body: its rigid inertia, A = I_o, B = [h]x, C = m 1.
+    const RigidBodyInertia& M = links[n - 1].inertia;
+    const Vec3& h = M.first_moment;
+    ArticulatedInertia& tip = body[n - 1].IA;
+    tip.A = M.rotational;
+    tip.B << 0.0, -h.z(), h.y(), h.z(), 0.0, -h.x(), -h.y(), h.x(), 0.0;
+    tip.C.setZero();
+    tip.C.diagonal().setConstant(M.mass);
+  }
   for (int i = n - 1; i > 0; --i) {
     const Joint& joint = joints[i];
-    const Joint::Motion& m = motion[i];
-    ArticulatedInertia Ia;
+    Workspace::AbaBody& b = body[i];
+    Workspace::AbaBody& parent = body[i - 1];
+    const Joint::Motion& m = b.motion;
+    InertiaBlocks Ia;
     Wrench pa;
-    if (joint.type == Joint::Type::Revolute)
-      project_revolute(IA[i], pA[i], c_bias[i], tau[i], m.c, m.s, U[i], inv_D[i], u[i], Ia, pa);
-    else
-      project_prismatic(IA[i], pA[i], c_bias[i], tau[i], U[i], inv_D[i], u[i], Ia, pa);
-    // Now in J's axes about the child origin: shift to the parent origin, rotate into the
-    // parent's axes, and add to what the parent already carries.
-    shift_to_parent(m.r, Ia, pa);
-    add_to_parent(joint, Ia, pa, links[i - 1].inertia, IA[i - 1], pA[i - 1]);
+    // Into J's axes, shifted to the parent origin; then rotated into the parent's axes and
+    // added to what the parent already carries.
+    if (joint.type == Joint::Type::Revolute) {
+      project_revolute(b.IA, b.pA, b.c, tau[i], m.c, m.s, m.r.z(), b.U, inv_D[i], b.u, Ia, pa);
+      if (m.r.x() != 0.0) shift_along_axis<0>(m.r.x(), Ia, pa);
+      if (m.r.y() != 0.0) shift_along_axis<1>(m.r.y(), Ia, pa);
+    } else {
+      project_prismatic(b.IA, b.pA, b.c, tau[i], b.U, inv_D[i], b.u, Ia, pa);
+      shift_to_parent(m.r, Ia, pa);
+    }
+    add_to_parent(joint, Ia, pa, links[i - 1].inertia, parent.IA, parent.pA);
   }
-  // Joint 0 has no parent body to pass its inertia to: pass 3 needs only its U, D and u.
-  const bool revolute_0 = joints[0].type == Joint::Type::Revolute;
-  U[0] = revolute_0 ? Wrench{IA[0].A.col(2), IA[0].B.row(2).transpose()} : Wrench{IA[0].B.col(2), IA[0].C.col(2)};
-  inv_D[0] = 1.0 / joints[0].torque(U[0]);
-  u[0] = tau[0] - joints[0].torque(pA[0]);
+  {
+    // Joint 0 has no parent body to pass its inertia to: pass 3 needs only its U, D and u.
+    Workspace::AbaBody& b = body[0];
+    const bool revolute = joints[0].type == Joint::Type::Revolute;
+    b.U = revolute ? Wrench{b.IA.A.col(2), b.IA.B.row(2).transpose()} : Wrench{b.IA.B.col(2), b.IA.C.col(2)};
+    inv_D[0] = 1.0 / joints[0].torque(b.U);
+    b.u = tau[0] - joints[0].torque(b.pA);
+  }
   // Pass 3, outward: accelerations.
   const Twist a_base = base_acceleration(chain);
   for (int i = 0; i < n; ++i) {
     const Joint& joint = joints[i];
-    Twist a = joint.twist_to_child(motion[i], i == 0 ? a_base : accel[i - 1]) + c_bias[i];
-    const Wrench& Ui = U[i];
-    const double qdd_i = (u[i] - (Ui.moment.dot(a.angular) + Ui.force.dot(a.linear))) * inv_D[i];
+    Workspace::AbaBody& b = body[i];
+    Twist a = joint.twist_to_child(b.motion, i == 0 ? a_base : body[i - 1].a);
+    // + c, which has no z components.
+    a.angular.x() += b.c.angular.x(), a.angular.y() += b.c.angular.y();
+    a.linear.x() += b.c.linear.x(), a.linear.y() += b.c.linear.y();
+    const double qdd_i = (b.u - (b.U.moment.dot(a.angular) + b.U.force.dot(a.linear))) * inv_D[i];
     qdd[i] = qdd_i;
     if (joint.type == Joint::Type::Revolute) a.angular.z() += qdd_i;
     else a.linear.z() += qdd_i;
-    accel[i] = a;
+    b.a = a;
   }
 }
 

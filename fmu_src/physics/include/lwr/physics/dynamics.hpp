@@ -28,16 +28,25 @@ struct Workspace {
   std::vector<Pose> X_parent_body;  ///< H_{B_parent, B_i}(q)
   std::vector<Pose> X_world_body;   ///< H_{W, B_i}(q)
   std::vector<Twist> twist;         ///< twist of body i in B_i
+  /// After aba(): 1 / D_i, D_i = S_i^T IA_i S_i the articulated inertia seen by joint i
+  /// [kg.m^2 or kg].
+  std::vector<double> D_inverse;
   // Scratch of the recursive algorithms.
-  std::vector<Twist> bias_acceleration;
   std::vector<Twist> acceleration;
   std::vector<Wrench> force;
   std::vector<ArticulatedInertia> articulated;
-  std::vector<Wrench> U;          ///< U = IA S (aba)
-  std::vector<double> D_inverse;  ///< 1 / (S^T IA S) (aba)
-  std::vector<double> u;          ///< tau - S^T pA (aba)
   std::vector<double> cos_q, sin_q;
-  std::vector<Joint::Motion> motion;  ///< each joint's motion at q (aba)
+  /// aba()'s per-body scratch, in one array so that each of its passes walks a single one.
+  struct AbaBody {
+    Joint::Motion motion;     ///< the joint's motion at q
+    Twist c;                  ///< velocity-product acceleration T x S qd
+    Wrench pA;                ///< bias wrench
+    ArticulatedInertia IA;    ///< articulated inertia, about the body origin in B_i
+    Wrench U;                 ///< IA S
+    double u = 0.0;           ///< tau - S^T pA
+    Twist a;                  ///< acceleration
+  };
+  std::vector<AbaBody> aba;
 };
 
 /// Pose of frame B_i in W and twist of each body in B_i, from q and qd.

@@ -155,16 +155,18 @@ class Joint {
     double s = 0.0;
     Vec3 r = Vec3::Zero();
   };
-  LWR_INLINE Motion motion(double q) const {
-    Motion m;
-    m.r = placement_p_J;
+  LWR_INLINE void motion(double q, Motion& m) const {
+    m.r[0] = placement_p_J[0];
+    m.r[1] = placement_p_J[1];
     if (type == Type::Revolute) {
       m.c = std::cos(q);
       m.s = std::sin(q);
+      m.r[2] = placement_p_J[2];
     } else {
-      m.r.z() += q;
+      m.c = 1.0;
+      m.s = 0.0;
+      m.r[2] = placement_p_J[2] + q;
     }
-    return m;
   }
 
   /// placement.R^T x.
@@ -185,8 +187,12 @@ class Joint {
     const double v1 = u[1] + (w[2] * m.r[0] - w[0] * m.r[2]);
     const double v2 = u[2] + (w[0] * m.r[1] - w[1] * m.r[0]);
     Twist T;
-    T.angular = {m.c * w[0] + m.s * w[1], m.c * w[1] - m.s * w[0], w[2]};
-    T.linear = {m.c * v0 + m.s * v1, m.c * v1 - m.s * v0, v2};
+    T.angular[0] = m.c * w[0] + m.s * w[1];
+    T.angular[1] = m.c * w[1] - m.s * w[0];
+    T.angular[2] = w[2];
+    T.linear[0] = m.c * v0 + m.s * v1;
+    T.linear[1] = m.c * v1 - m.s * v0;
+    T.linear[2] = v2;
     return T;
   }
 
