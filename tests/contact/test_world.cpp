@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 #include "lwr/contact/world.hpp"
+#include "lwr/physics/chain.hpp"
+#include "lwr/physics/robot_description.hpp"
 #include "shape_samples.hpp"
 
 namespace lwr::contact {
@@ -157,6 +160,34 @@ TEST(World, EnergyBalanceAlongAMotion) {
   w.evaluate(m, law);
   const double e_minus = w.elastic_energy();
   EXPECT_NEAR(-power_to_body, (e_plus - e_minus) / (2 * dt) + dissipated, 1e-5 * std::abs(power_to_body));
+}
+
+// The arm scene at rest poses (upright, and bent at a few joints): no two links may touch,
+// so the scene's ignore list is complete (links 5 and 7 overlap at every pose) and a falling
+// arm starts free. The CoM poses are chained by hand from the URDF joints, not by SerialChain.
+TEST(World, TheArmSceneHasNoSelfContactAtRestPoses) {
+  const std::string urdf_path = std::string(LWR_RESOURCES_DIR) + "/kuka_lwr4plus.urdf";
+  const physics::RobotDescription urdf = physics::read_urdf(urdf_path);
+  const physics::SerialChain chain = physics::SerialChain::from_description(urdf);
+  World w(read_scene(kScenes + "/lwr_table.xml", 7));
+  const std::vector<std::array<double, 7>> poses = {
+      {0, 0, 0, 0, 0, 0, 0}, {0, -0.3, 0, 0, 0, 0, 0}, {1, -1, 0.5, 1.5, 0, 1.9, 0}, {0, 0.5, 0, -1.5, 0, -1.9, 0}};
+  for (const auto& q : poses) {
+    std::vector<BodyMotion> m(7);
+    Pose X_W_link = Pose::Identity();
+    int k = 0;
+    for (const auto& joint : urdf.joints) {
+      X_W_link = X_W_link * joint.origin;
+      if (joint.type == physics::JointDescription::Type::Fixed) continue;
+      X_W_link.R = X_W_link.R * physics::rotation_about(joint.axis, q[k]);
+      m[k].X_WC = X_W_link * chain.links[k].X_body_link.inverse() * chain.links[k].X_body_com;
+      ++k;
+    }
+    w.evaluate(m, linear_law());
+    int self = 0;
+    for (const ContactRecord& c : w.contacts()) self += c.body_a != 0;
+    EXPECT_EQ(self, 0) << "q2 = " << q[1] << ", q4 = " << q[3];
+  }
 }
 
 TEST(World, RefusesAWrongNumberOfMotions) {
