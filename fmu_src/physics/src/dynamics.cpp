@@ -355,24 +355,24 @@ LWR_INLINE void project_prismatic(const ArticulatedInertia& IA, const Wrench& pA
 }
 
 /// T x* (M T): the rate of change of a rigid body's momentum M T carried by its own twist T
-/// (about the body origin, in the body frame), written out for M = (I_o, h = m c, m).
-LWR_INLINE void velocity_product_wrench(const RigidBodyInertia& M, const Twist& T, Wrench& W) {
+/// (about the body origin, in the body frame). About the centre of mass c, with v_c = v + w x c
+/// the CoM's velocity, it is (w x I_c w, w x m v_c); moved to the origin, the moment gains
+/// c x F (60 flops, against 72 from I_o and m c).
+LWR_INLINE void velocity_product_wrench(const Link& link, const Twist& T, Wrench& W) {
   const double w0 = T.angular[0], w1 = T.angular[1], w2 = T.angular[2];
-  const double v0 = T.linear[0], v1 = T.linear[1], v2 = T.linear[2];
-  const double h0 = M.first_moment[0], h1 = M.first_moment[1], h2 = M.first_moment[2];
-  const double m = M.mass;
-  const Mat3& I = M.rotational;
-  // Momentum: L = I_o w + h x v, P = m v - h x w.
-  const double L0 = I(0, 0) * w0 + I(0, 1) * w1 + I(0, 2) * w2 + (h1 * v2 - h2 * v1);
-  const double L1 = I(1, 0) * w0 + I(1, 1) * w1 + I(1, 2) * w2 + (h2 * v0 - h0 * v2);
-  const double L2 = I(2, 0) * w0 + I(2, 1) * w1 + I(2, 2) * w2 + (h0 * v1 - h1 * v0);
-  const double P0 = m * v0 - (h1 * w2 - h2 * w1);
-  const double P1 = m * v1 - (h2 * w0 - h0 * w2);
-  const double P2 = m * v2 - (h0 * w1 - h1 * w0);
-  // (w x L + v x P, w x P).
-  set(W.moment, (w1 * L2 - w2 * L1) + (v1 * P2 - v2 * P1), (w2 * L0 - w0 * L2) + (v2 * P0 - v0 * P2),
-      (w0 * L1 - w1 * L0) + (v0 * P1 - v1 * P0));
-  set(W.force, w1 * P2 - w2 * P1, w2 * P0 - w0 * P2, w0 * P1 - w1 * P0);
+  const Vec3& c = link.com_B;
+  const Mat3& I = link.inertia_at_com_B;
+  const double m = link.inertia.mass;
+  const double P0 = m * (T.linear[0] + (w1 * c[2] - w2 * c[1]));
+  const double P1 = m * (T.linear[1] + (w2 * c[0] - w0 * c[2]));
+  const double P2 = m * (T.linear[2] + (w0 * c[1] - w1 * c[0]));
+  const double L0 = I(0, 0) * w0 + I(0, 1) * w1 + I(0, 2) * w2;
+  const double L1 = I(1, 0) * w0 + I(1, 1) * w1 + I(1, 2) * w2;
+  const double L2 = I(2, 0) * w0 + I(2, 1) * w1 + I(2, 2) * w2;
+  const double f0 = w1 * P2 - w2 * P1, f1 = w2 * P0 - w0 * P2, f2 = w0 * P1 - w1 * P0;
+  set(W.force, f0, f1, f2);
+  set(W.moment, (w1 * L2 - w2 * L1) + (c[1] * f2 - c[2] * f1), (w2 * L0 - w0 * L2) + (c[2] * f0 - c[0] * f2),
+      (w0 * L1 - w1 * L0) + (c[0] * f1 - c[1] * f0));
 }
 
 /// True when every entry is +0.0, tested on the bits (one OR instead of six comparisons): an
@@ -415,7 +415,7 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
       set(b.c.linear, T.angular.y() * qd_i, -T.angular.x() * qd_i, 0.0);
     }
     twist[i] = T;
-    velocity_product_wrench(links[i].inertia, T, b.pA);
+    velocity_product_wrench(links[i], T, b.pA);
     // The collision port: a zero wrench (the usual case) needs no transformation.
     if (f_ext && !is_exactly_zero(f_ext[i])) b.pA -= links[i].external_wrench(f_ext[i]);
   }
