@@ -1,10 +1,14 @@
 // The recursive algorithms. Every body quantity is in its body frame B_i; the joint's
-// transformer (relative_pose, relative_twist, torque) and the link's ports (momentum, gravity,
-// external wrench) are the only physics they use, so the loops read as the bond graph does:
-// twists flow outward through the joints, wrenches flow back inward.
+// transformer (twist_to_child, wrench_to_parent, torque, on its Motion at q) and the link's
+// ports (momentum, gravity, external wrench) are the only physics they use, so the loops read
+// as the bond graph does: twists flow outward through the joints, wrenches flow back inward.
 //
-// The hot functions are flattened (every small Eigen kernel inlined): GCC otherwise keeps some
-// 3x3 products out of line, which doubles the cost of aba() on a 7-joint arm.
+// Speed. aba() is the right-hand side of the arm FMU's ODE. Inertias pass through a joint as
+// its Motion factors it: a rotation about z (on x-y pairs, after the revolute projection has
+// zeroed a row and column), shifts along single axes, and the placement rotation, a
+// compile-time signed permutation for axis-aligned arms. The hot functions are flattened:
+// GCC otherwise keeps some small Eigen kernels out of line, which doubles their cost.
+// Instruction counts (callgrind) and timings are in tests/bench (bench_dynamics).
 #include "lwr/physics/dynamics.hpp"
 
 #include <array>
@@ -25,12 +29,7 @@ Workspace::Workspace(const SerialChain& chain)
       X_world_body(chain.dof()),
       twist(chain.dof()),
       D_inverse(chain.dof()),
-      acceleration(chain.dof()),
-      force(chain.dof()),
-      articulated(chain.dof()),
-      cos_q(chain.dof()),
-      sin_q(chain.dof()),
-      aba(chain.dof()) {}
+      body(chain.dof()) {}
 
 LWR_FLATTEN void forward_kinematics(const SerialChain& chain, Workspace& ws, ConstVectorRef q, ConstVectorRef qd) {
   const int n = chain.dof();
@@ -64,63 +63,9 @@ static LWR_INLINE Twist base_acceleration(const SerialChain& chain) {
   return {Vec3::Zero(), -(chain.X_world_base.R.transpose() * chain.gravity)};
 }
 
-LWR_FLATTEN void rnea(const SerialChain& chain, Workspace& ws, ConstVectorRef q, ConstVectorRef qd,
-                      ConstVectorRef qdd, const Wrench* f_ext, VectorRef tau) {
-  const int n = chain.dof();
-  const Twist a_base = base_acceleration(chain);
-  // Outward: twists and accelerations of each body.
-  for (int i = 0; i < n; ++i) {
-    const Joint& joint = chain.joints[i];
-    const Link& link = chain.links[i];
-    const Pose X = joint.relative_pose(q[i]);
-    ws.X_parent_body[i] = X;
-    const Twist T_rel = joint.relative_twist(qd[i]);
-    const Twist& T_parent = i == 0 ? Twist::Zero() : ws.twist[i - 1];
-    const Twist& a_parent = i == 0 ? a_base : ws.acceleration[i - 1];
-    const Twist T = adjoint_inverse(X, T_parent) + T_rel;
-    ws.twist[i] = T;
-    ws.acceleration[i] = adjoint_inverse(X, a_parent) + joint.relative_twist(qdd[i]) + ad(T, T_rel);
-    // Link balance: the joint must deliver M a + T x* (M T) minus what the outside applies.
-    ws.force[i] = link.momentum(ws.acceleration[i]) + ad_dual(T, link.momentum(T));
-    if (f_ext) ws.force[i] -= link.external_wrench(f_ext[i]);
-  }
-  // Inward: the joint torque is the axis component of the transmitted wrench; the rest of the
-  // wrench is the reaction carried to the parent link.
-  for (int i = n - 1; i >= 0; --i) {
-    tau[i] = chain.joints[i].torque(ws.force[i]);
-    if (i > 0) ws.force[i - 1] += adjoint_dual(ws.X_parent_body[i], ws.force[i]);
-  }
-}
-
 void gravity_torques(const SerialChain& chain, Workspace& ws, ConstVectorRef q, VectorRef tau) {
   const VectorX zero = VectorX::Zero(chain.dof());
   rnea(chain, ws, q, zero, zero, nullptr, tau);
-}
-
-LWR_FLATTEN void crba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, Eigen::Ref<MatrixX> M) {
-  const int n = chain.dof();
-  for (int i = 0; i < n; ++i) {
-    ws.X_parent_body[i] = chain.joints[i].relative_pose(q[i], ws.cos_q[i], ws.sin_q[i]);
-    ws.articulated[i] = chain.links[i].inertia_6x6;
-  }
-  // Composite inertias: each body plus everything beyond it, in its own frame.
-  for (int i = n - 1; i > 0; --i) {
-    const ArticulatedInertia Ic =
-        chain.joints[i].transmit_inertia(ws.X_parent_body[i], ws.cos_q[i], ws.sin_q[i], ws.articulated[i]);
-    ws.articulated[i - 1].A += Ic.A;
-    ws.articulated[i - 1].B += Ic.B;
-    ws.articulated[i - 1].C += Ic.C;
-  }
-  for (int i = 0; i < n; ++i) {
-    // Wrench needed to give the composite body beyond joint i a unit rate of joint i,
-    // carried inward; its axis component at joint j is M(i, j).
-    Wrench F = ws.articulated[i] * chain.joints[i].relative_twist(1.0);
-    M(i, i) = chain.joints[i].torque(F);
-    for (int j = i; j > 0; --j) {
-      F = adjoint_dual(ws.X_parent_body[j], F);
-      M(i, j - 1) = M(j - 1, i) = chain.joints[j - 1].torque(F);
-    }
-  }
 }
 
 namespace {
@@ -145,8 +90,8 @@ struct InertiaBlocks {
 /// For an axis-aligned R (index `rotation` in kAxisRotations) the entries only move and change
 /// sign: (R M R^T)(i, j) = sign_i sign_j M(perm_i, perm_j), with every index and sign a constant.
 template <int rotation>
-void add_through_axis_rotation(const InertiaBlocks& I, const Wrench& W, const RigidBodyInertia& rigid,
-                               ArticulatedInertia& out, Wrench& pA) {
+void add_through_axis_rotation(const InertiaBlocks& I, const Wrench* W, const RigidBodyInertia& rigid,
+                               ArticulatedInertia& out, Wrench* pA) {
   constexpr AxisRotation R = kAxisRotations.rotation[rotation];
   const Mat3& Io = rigid.rotational;
   const Vec3& h = rigid.first_moment;
@@ -169,25 +114,27 @@ void add_through_axis_rotation(const InertiaBlocks& I, const Wrench& W, const Ri
   out.C(0, 0) += m;
   out.C(1, 1) += m;
   out.C(2, 2) += m;
+  if (!pA) return;
   for (int i = 0; i < 3; ++i) {
-    pA.moment[i] += R.sign[i] * W.moment[R.perm[i]];
-    pA.force[i] += R.sign[i] * W.force[R.perm[i]];
+    pA->moment[i] += R.sign[i] * W->moment[R.perm[i]];
+    pA->force[i] += R.sign[i] * W->force[R.perm[i]];
   }
 }
 
 /// The same for a general placement rotation.
-void add_through_rotation(const Mat3& R, const InertiaBlocks& I, const Wrench& W, const RigidBodyInertia& rigid,
-                          ArticulatedInertia& out, Wrench& pA) {
+void add_through_rotation(const Mat3& R, const InertiaBlocks& I, const Wrench* W, const RigidBodyInertia& rigid,
+                          ArticulatedInertia& out, Wrench* pA) {
   out = ArticulatedInertia::from(rigid);
   out.A += detail::rotate_symmetric(R, I.A);
   out.B += detail::rotate_general(R, I.B);
   out.C += detail::rotate_symmetric(R, I.C);
-  pA.moment += R * W.moment;
-  pA.force += R * W.force;
+  if (!pA) return;
+  pA->moment += R * W->moment;
+  pA->force += R * W->force;
 }
 
-using AddThroughAxisRotation = void (*)(const InertiaBlocks&, const Wrench&, const RigidBodyInertia&,
-                                        ArticulatedInertia&, Wrench&);
+using AddThroughAxisRotation = void (*)(const InertiaBlocks&, const Wrench*, const RigidBodyInertia&,
+                                        ArticulatedInertia&, Wrench*);
 template <int... k>
 constexpr std::array<AddThroughAxisRotation, sizeof...(k)> axis_rotation_kernels(std::integer_sequence<int, k...>) {
   return {&add_through_axis_rotation<k>...};
@@ -196,8 +143,8 @@ constexpr std::array<AddThroughAxisRotation, sizeof...(k)> axis_rotation_kernels
 /// indirect call instead of a switch or runtime index arithmetic on 27 entries.
 constexpr auto kAddThroughAxisRotation = axis_rotation_kernels(std::make_integer_sequence<int, 24>{});
 
-LWR_INLINE void add_to_parent(const Joint& joint, const InertiaBlocks& I, const Wrench& W,
-                              const RigidBodyInertia& rigid, ArticulatedInertia& out, Wrench& pA) {
+LWR_INLINE void add_to_parent(const Joint& joint, const InertiaBlocks& I, const Wrench* W,
+                              const RigidBodyInertia& rigid, ArticulatedInertia& out, Wrench* pA) {
   if (joint.placement_axis_rotation >= 0)
     kAddThroughAxisRotation[joint.placement_axis_rotation](I, W, rigid, out, pA);
   else
@@ -210,7 +157,7 @@ LWR_INLINE void add_to_parent(const Joint& joint, const InertiaBlocks& I, const 
 /// With k1, k2 the other axes in cyclic order, P e_k1 = d e_k2 and P e_k2 = -d e_k1: only the
 /// k1 and k2 rows and columns change (32 flops against 88 for a shift in a general direction).
 template <int k>
-LWR_INLINE void shift_along_axis(double d, InertiaBlocks& I, Wrench& W) {
+LWR_INLINE void shift_along_axis(double d, InertiaBlocks& I, Wrench* W) {
   constexpr int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
   Mat3& A = I.A;
   Mat3& B = I.B;
@@ -231,13 +178,14 @@ LWR_INLINE void shift_along_axis(double d, InertiaBlocks& I, Wrench& W) {
     B(k1, j) -= d * C(j, k2);
     B(k2, j) += d * C(j, k1);
   }
-  W.moment[k1] -= d * W.force[k2];
-  W.moment[k2] += d * W.force[k1];
+  if (!W) return;
+  W->moment[k1] -= d * W->force[k2];
+  W->moment[k2] += d * W->force[k1];
 }
 
 /// Shift by r [m] (the child origin relative to the parent origin), one axis at a time: the
 /// shifts compose, and axis-aligned arms have one non-zero component.
-LWR_INLINE void shift_to_parent(const Vec3& r, InertiaBlocks& I, Wrench& W) {
+LWR_INLINE void shift_to_parent(const Vec3& r, InertiaBlocks& I, Wrench* W) {
   if (r.x() != 0.0) shift_along_axis<0>(r.x(), I, W);
   if (r.y() != 0.0) shift_along_axis<1>(r.y(), I, W);
   if (r.z() != 0.0) shift_along_axis<2>(r.z(), I, W);
@@ -254,6 +202,24 @@ LWR_INLINE XYMap xy(Mat3& M, int col) { return XYMap(&M(0, col)); }
 LWR_INLINE ConstXYMap xy(const Vec3& v) { return ConstXYMap(v.data()); }
 /// Rz(q) applied to an x-y pair, (c x - s y, s x + c y).
 LWR_INLINE XY rotate_z(double c, double s, const XY& v) { return c * v + s * XY(-v.y(), v.x()); }
+
+/// Rz M Rz^T for the three blocks of an articulated inertia (c = cos q, s = sin q): the rows mix
+/// (each column's x-y pair turns), then the x and y columns.
+LWR_INLINE void rotate_about_z(double c, double s, const ArticulatedInertia& I, InertiaBlocks& out) {
+  const Mat3* in[3] = {&I.A, &I.B, &I.C};
+  Mat3* to[3] = {&out.A, &out.B, &out.C};
+  for (int k = 0; k < 3; ++k) {
+    const Mat3& M = *in[k];
+    Mat3& R = *to[k];
+    const XY t0 = rotate_z(c, s, xy(M, 0)), t1 = rotate_z(c, s, xy(M, 1)), t2 = rotate_z(c, s, xy(M, 2));
+    xy(R, 0) = c * t0 - s * t1;
+    xy(R, 1) = s * t0 + c * t1;
+    xy(R, 2) = t2;
+    R(2, 0) = c * M(2, 0) - s * M(2, 1);
+    R(2, 1) = s * M(2, 0) + c * M(2, 1);
+    R(2, 2) = M(2, 2);
+  }
+}
 
 /// Pass 2 for a revolute joint (S = e_z angular): with U = IA S, D = S^T IA S, u = tau - S^T pA,
 /// the projected inertia Ia = IA - U U^T / D and bias pa = pA + Ia c + U u / D, rotated by Rz(q)
@@ -357,7 +323,8 @@ LWR_INLINE void project_prismatic(const ArticulatedInertia& IA, const Wrench& pA
 /// T x* (M T): the rate of change of a rigid body's momentum M T carried by its own twist T
 /// (about the body origin, in the body frame). About the centre of mass c, with v_c = v + w x c
 /// the CoM's velocity, it is (w x I_c w, w x m v_c); moved to the origin, the moment gains
-/// c x F (60 flops, against 72 from I_o and m c).
+/// c x F (60 flops, against 72 from I_o and m c). For aba(), from the CoM form that
+/// Link::set_inertia() keeps.
 LWR_INLINE void velocity_product_wrench(const Link& link, const Twist& T, Wrench& W) {
   const double w0 = T.angular[0], w1 = T.angular[1], w2 = T.angular[2];
   const Vec3& c = link.com_B;
@@ -375,6 +342,40 @@ LWR_INLINE void velocity_product_wrench(const Link& link, const Twist& T, Wrench
       (w0 * L1 - w1 * L0) + (c[0] * f1 - c[1] * f0));
 }
 
+/// The same for rnea(), from the inertia about the body origin (I_o, h = m c, m) as
+/// Link::inertia holds it: w x L + v x P and w x P with L = I_o w + h x v, P = m v - h x w.
+/// rnea() reads Link::inertia itself, so that a change to it shows at once (the tests rely on it).
+LWR_INLINE void velocity_product_wrench(const RigidBodyInertia& M, const Twist& T, Wrench& W) {
+  const double w0 = T.angular[0], w1 = T.angular[1], w2 = T.angular[2];
+  const double v0 = T.linear[0], v1 = T.linear[1], v2 = T.linear[2];
+  const double h0 = M.first_moment[0], h1 = M.first_moment[1], h2 = M.first_moment[2];
+  const double m = M.mass;
+  const Mat3& I = M.rotational;
+  const double L0 = I(0, 0) * w0 + I(0, 1) * w1 + I(0, 2) * w2 + (h1 * v2 - h2 * v1);
+  const double L1 = I(1, 0) * w0 + I(1, 1) * w1 + I(1, 2) * w2 + (h2 * v0 - h0 * v2);
+  const double L2 = I(2, 0) * w0 + I(2, 1) * w1 + I(2, 2) * w2 + (h0 * v1 - h1 * v0);
+  const double P0 = m * v0 - (h1 * w2 - h2 * w1);
+  const double P1 = m * v1 - (h2 * w0 - h0 * w2);
+  const double P2 = m * v2 - (h0 * w1 - h1 * w0);
+  set(W.moment, (w1 * L2 - w2 * L1) + (v1 * P2 - v2 * P1), (w2 * L0 - w0 * L2) + (v2 * P0 - v0 * P2),
+      (w0 * L1 - w1 * L0) + (v0 * P1 - v1 * P0));
+  set(W.force, w1 * P2 - w2 * P1, w2 * P0 - w0 * P2, w0 * P1 - w1 * P0);
+}
+
+/// M T, the momentum of a rigid body moving with twist T (about the body origin, in the body
+/// frame): (I_o w + h x v, m v - h x w).
+LWR_INLINE void momentum(const RigidBodyInertia& M, const Twist& T, Wrench& W) {
+  const double w0 = T.angular[0], w1 = T.angular[1], w2 = T.angular[2];
+  const double v0 = T.linear[0], v1 = T.linear[1], v2 = T.linear[2];
+  const double h0 = M.first_moment[0], h1 = M.first_moment[1], h2 = M.first_moment[2];
+  const double m = M.mass;
+  const Mat3& I = M.rotational;
+  set(W.moment, I(0, 0) * w0 + I(0, 1) * w1 + I(0, 2) * w2 + (h1 * v2 - h2 * v1),
+      I(1, 0) * w0 + I(1, 1) * w1 + I(1, 2) * w2 + (h2 * v0 - h0 * v2),
+      I(2, 0) * w0 + I(2, 1) * w1 + I(2, 2) * w2 + (h0 * v1 - h1 * v0));
+  set(W.force, m * v0 - (h1 * w2 - h2 * w1), m * v1 - (h2 * w0 - h0 * w2), m * v2 - (h0 * w1 - h1 * w0));
+}
+
 /// True when every entry is +0.0, tested on the bits (one OR instead of six comparisons): an
 /// idle collision port sends exact zeros. Anything else (-0.0 and NaN included) is transformed.
 LWR_INLINE bool is_exactly_zero(const Wrench& W) {
@@ -386,22 +387,99 @@ LWR_INLINE bool is_exactly_zero(const Wrench& W) {
 
 }  // namespace
 
+LWR_FLATTEN void rnea(const SerialChain& chain, Workspace& ws, ConstVectorRef q, ConstVectorRef qd,
+                      ConstVectorRef qdd, const Wrench* f_ext, VectorRef tau) {
+  const int n = chain.dof();
+  if (n == 0) return;
+  const Joint* joints = chain.joints.data();
+  const Link* links = chain.links.data();
+  Workspace::Body* body = ws.body.data();
+  Twist* twist = ws.twist.data();
+  for (int i = 0; i < n; ++i) joints[i].motion(q[i], body[i].motion);
+  const Twist a_base = base_acceleration(chain);
+  // Outward: twists and accelerations of each body.
+  for (int i = 0; i < n; ++i) {
+    const Joint& joint = joints[i];
+    Workspace::Body& b = body[i];
+    Twist T = i == 0 ? Twist::Zero() : joint.twist_to_child(b.motion, twist[i - 1]);
+    Twist a = joint.twist_to_child(b.motion, i == 0 ? a_base : body[i - 1].a);
+    // T += S qd, a += S qdd + T x S qd, with S = e_z: (omega x e_z) qd = (omega_y, -omega_x, 0) qd.
+    const double qd_i = qd[i];
+    if (joint.type == Joint::Type::Revolute) {
+      T.angular.z() += qd_i;
+      a.angular.x() += T.angular.y() * qd_i, a.angular.y() -= T.angular.x() * qd_i, a.angular.z() += qdd[i];
+      a.linear.x() += T.linear.y() * qd_i, a.linear.y() -= T.linear.x() * qd_i;
+    } else {
+      T.linear.z() += qd_i;
+      a.linear.x() += T.angular.y() * qd_i, a.linear.y() -= T.angular.x() * qd_i, a.linear.z() += qdd[i];
+    }
+    twist[i] = T;
+    b.a = a;
+    // Link balance: the joint must deliver M a + T x* (M T) minus what the outside applies.
+    Wrench velocity_product;
+    momentum(links[i].inertia, a, b.f);
+    velocity_product_wrench(links[i].inertia, T, velocity_product);
+    b.f += velocity_product;
+    if (f_ext && !is_exactly_zero(f_ext[i])) b.f -= links[i].external_wrench(f_ext[i]);
+  }
+  // Inward: the joint torque is the axis component of the transmitted wrench; the rest of the
+  // wrench is the reaction carried to the parent link.
+  for (int i = n - 1; i >= 0; --i) {
+    tau[i] = joints[i].torque(body[i].f);
+    if (i > 0) body[i - 1].f += joints[i].wrench_to_parent(body[i].motion, body[i].f);
+  }
+}
+
+LWR_FLATTEN void crba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, Eigen::Ref<MatrixX> M) {
+  const int n = chain.dof();
+  if (n == 0) return;
+  const Joint* joints = chain.joints.data();
+  const Link* links = chain.links.data();
+  Workspace::Body* body = ws.body.data();
+  for (int i = 0; i < n; ++i) joints[i].motion(q[i], body[i].motion);
+  // Composite inertias: each body plus everything beyond it, in its own frame (body[i].I).
+  body[n - 1].I = ArticulatedInertia::from(links[n - 1].inertia);
+  for (int i = n - 1; i > 0; --i) {
+    const Joint& joint = joints[i];
+    const Joint::Motion& m = body[i].motion;
+    // Seen from the parent: rotated by Rz(q) into J's axes, shifted to the parent origin, then
+    // rotated into the parent's axes and added to its rigid inertia.
+    InertiaBlocks I;
+    rotate_about_z(m.c, m.s, body[i].I, I);
+    shift_to_parent(m.r, I, nullptr);
+    add_to_parent(joint, I, nullptr, links[i - 1].inertia, body[i - 1].I, nullptr);
+  }
+  for (int i = 0; i < n; ++i) {
+    // Wrench needed to give the composite body beyond joint i a unit rate of joint i,
+    // carried inward; its axis component at joint j is M(i, j).
+    const ArticulatedInertia& I = body[i].I;
+    Wrench F = joints[i].type == Joint::Type::Revolute ? Wrench{I.A.col(2), I.B.row(2).transpose()}
+                                                       : Wrench{I.B.col(2), I.C.col(2)};
+    M(i, i) = joints[i].torque(F);
+    for (int j = i; j > 0; --j) {
+      F = joints[j].wrench_to_parent(body[j].motion, F);
+      M(i, j - 1) = M(j - 1, i) = joints[j - 1].torque(F);
+    }
+  }
+}
+
 LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, ConstVectorRef qd,
                      ConstVectorRef tau, const Wrench* f_ext, VectorRef qdd) {
   const int n = chain.dof();
   if (n == 0) return;
   const Joint* joints = chain.joints.data();
   const Link* links = chain.links.data();
-  Workspace::AbaBody* body = ws.aba.data();
+  Workspace::Body* body = ws.body.data();
   Twist* twist = ws.twist.data();
   double* inv_D = ws.D_inverse.data();
   // The joints' motions first: sin and cos are library calls, which would otherwise force the
   // loop below to keep its values in memory.
   for (int i = 0; i < n; ++i) joints[i].motion(q[i], body[i].motion);
+  // body[i].I is IA_i, body[i].f is pA_i.
   // Pass 1, outward: twists, velocity-product accelerations, rigid-body bias wrenches.
   for (int i = 0; i < n; ++i) {
     const Joint& joint = joints[i];
-    Workspace::AbaBody& b = body[i];
+    Workspace::Body& b = body[i];
     Twist T = i == 0 ? Twist::Zero() : joint.twist_to_child(b.motion, twist[i - 1]);
     const double qd_i = qd[i];
     // c = T x (S qd): with S = e_z, (omega x e_z) qd = (omega_y, -omega_x, 0) qd.
@@ -415,9 +493,9 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
       set(b.c.linear, T.angular.y() * qd_i, -T.angular.x() * qd_i, 0.0);
     }
     twist[i] = T;
-    velocity_product_wrench(links[i], T, b.pA);
+    velocity_product_wrench(links[i], T, b.f);
     // The collision port: a zero wrench (the usual case) needs no transformation.
-    if (f_ext && !is_exactly_zero(f_ext[i])) b.pA -= links[i].external_wrench(f_ext[i]);
+    if (f_ext && !is_exactly_zero(f_ext[i])) b.f -= links[i].external_wrench(f_ext[i]);
   }
   // Pass 2, inward: articulated inertias and bias wrenches, each joint's free direction
   // projected out before the body is seen through the joint by its parent.
@@ -425,7 +503,7 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
     // The tip body: its rigid inertia, A = I_o, B = [h]x, C = m 1.
     const RigidBodyInertia& M = links[n - 1].inertia;
     const Vec3& h = M.first_moment;
-    ArticulatedInertia& tip = body[n - 1].IA;
+    ArticulatedInertia& tip = body[n - 1].I;
     tip.A = M.rotational;
     tip.B << 0.0, -h.z(), h.y(), h.z(), 0.0, -h.x(), -h.y(), h.x(), 0.0;
     tip.C.setZero();
@@ -433,36 +511,36 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
   }
   for (int i = n - 1; i > 0; --i) {
     const Joint& joint = joints[i];
-    Workspace::AbaBody& b = body[i];
-    Workspace::AbaBody& parent = body[i - 1];
+    Workspace::Body& b = body[i];
+    Workspace::Body& parent = body[i - 1];
     const Joint::Motion& m = b.motion;
     InertiaBlocks Ia;
     Wrench pa;
     // Into J's axes, shifted to the parent origin; then rotated into the parent's axes and
     // added to what the parent already carries.
     if (joint.type == Joint::Type::Revolute) {
-      project_revolute(b.IA, b.pA, b.c, tau[i], m.c, m.s, m.r.z(), b.U, inv_D[i], b.u, Ia, pa);
-      if (m.r.x() != 0.0) shift_along_axis<0>(m.r.x(), Ia, pa);
-      if (m.r.y() != 0.0) shift_along_axis<1>(m.r.y(), Ia, pa);
+      project_revolute(b.I, b.f, b.c, tau[i], m.c, m.s, m.r.z(), b.U, inv_D[i], b.u, Ia, pa);
+      if (m.r.x() != 0.0) shift_along_axis<0>(m.r.x(), Ia, &pa);
+      if (m.r.y() != 0.0) shift_along_axis<1>(m.r.y(), Ia, &pa);
     } else {
-      project_prismatic(b.IA, b.pA, b.c, tau[i], b.U, inv_D[i], b.u, Ia, pa);
-      shift_to_parent(m.r, Ia, pa);
+      project_prismatic(b.I, b.f, b.c, tau[i], b.U, inv_D[i], b.u, Ia, pa);
+      shift_to_parent(m.r, Ia, &pa);
     }
-    add_to_parent(joint, Ia, pa, links[i - 1].inertia, parent.IA, parent.pA);
+    add_to_parent(joint, Ia, &pa, links[i - 1].inertia, parent.I, &parent.f);
   }
   {
     // Joint 0 has no parent body to pass its inertia to: pass 3 needs only its U, D and u.
-    Workspace::AbaBody& b = body[0];
+    Workspace::Body& b = body[0];
     const bool revolute = joints[0].type == Joint::Type::Revolute;
-    b.U = revolute ? Wrench{b.IA.A.col(2), b.IA.B.row(2).transpose()} : Wrench{b.IA.B.col(2), b.IA.C.col(2)};
+    b.U = revolute ? Wrench{b.I.A.col(2), b.I.B.row(2).transpose()} : Wrench{b.I.B.col(2), b.I.C.col(2)};
     inv_D[0] = 1.0 / joints[0].torque(b.U);
-    b.u = tau[0] - joints[0].torque(b.pA);
+    b.u = tau[0] - joints[0].torque(b.f);
   }
   // Pass 3, outward: accelerations.
   const Twist a_base = base_acceleration(chain);
   for (int i = 0; i < n; ++i) {
     const Joint& joint = joints[i];
-    Workspace::AbaBody& b = body[i];
+    Workspace::Body& b = body[i];
     Twist a = joint.twist_to_child(b.motion, i == 0 ? a_base : body[i - 1].a);
     // + c, which has no z components.
     a.angular.x() += b.c.angular.x(), a.angular.y() += b.c.angular.y();

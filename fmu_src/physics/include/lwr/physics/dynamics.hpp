@@ -31,22 +31,18 @@ struct Workspace {
   /// After aba(): 1 / D_i, D_i = S_i^T IA_i S_i the articulated inertia seen by joint i
   /// [kg.m^2 or kg].
   std::vector<double> D_inverse;
-  // Scratch of the recursive algorithms.
-  std::vector<Twist> acceleration;
-  std::vector<Wrench> force;
-  std::vector<ArticulatedInertia> articulated;
-  std::vector<double> cos_q, sin_q;
-  /// aba()'s per-body scratch, in one array so that each of its passes walks a single one.
-  struct AbaBody {
-    Joint::Motion motion;     ///< the joint's motion at q
-    Twist c;                  ///< velocity-product acceleration T x S qd
-    Wrench pA;                ///< bias wrench
-    ArticulatedInertia IA;    ///< articulated inertia, about the body origin in B_i
-    Wrench U;                 ///< IA S
-    double u = 0.0;           ///< tau - S^T pA
-    Twist a;                  ///< acceleration
+  /// Per-body scratch of the recursive algorithms, in one array so that each of their passes
+  /// walks a single one.
+  struct Body {
+    Joint::Motion motion;  ///< the joint's motion at q
+    Twist a;               ///< acceleration of the body, in B_i
+    Wrench f;              ///< the wrench its joint carries (rnea), its bias wrench pA (aba)
+    ArticulatedInertia I;  ///< its composite (crba) or articulated (aba, IA) inertia
+    Twist c;               ///< aba: velocity-product acceleration T x S qd
+    Wrench U;              ///< aba: IA S
+    double u = 0.0;        ///< aba: tau - S^T pA
   };
-  std::vector<AbaBody> aba;
+  std::vector<Body> body;
 };
 
 /// Pose of frame B_i in W and twist of each body in B_i, from q and qd.

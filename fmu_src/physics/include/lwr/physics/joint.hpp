@@ -169,6 +169,12 @@ class Joint {
     }
   }
 
+  /// placement.R x, by picking and negating coordinates when the placement is axis aligned.
+  LWR_INLINE Vec3 placement_rotate(const Vec3& x) const {
+    if (!placement_is_permutation) return placement.R * x;
+    return {placement_sign[0] * x[placement_perm[0]], placement_sign[1] * x[placement_perm[1]],
+            placement_sign[2] * x[placement_perm[2]]};
+  }
   /// placement.R^T x.
   LWR_INLINE Vec3 placement_unrotate(const Vec3& x) const {
     if (!placement_is_permutation) return placement.R.transpose() * x;
@@ -194,6 +200,20 @@ class Joint {
     T.linear[1] = m.c * v1 - m.s * v0;
     T.linear[2] = v2;
     return T;
+  }
+
+  /// A wrench on the child (in B_child, about its origin) seen by the parent, about the parent
+  /// origin in B_parent: the same as adjoint_dual(relative_pose(q), W_child), the dual of
+  /// twist_to_child().
+  LWR_INLINE Wrench wrench_to_parent(const Motion& m, const Wrench& W_child) const {
+    // Into J's axes with Rz, the moment taken about the parent origin (+ r x F), then R.
+    const Vec3& n = W_child.moment;
+    const Vec3& f = W_child.force;
+    const double f0 = m.c * f[0] - m.s * f[1], f1 = m.s * f[0] + m.c * f[1], f2 = f[2];
+    const double n0 = m.c * n[0] - m.s * n[1] + (m.r[1] * f2 - m.r[2] * f1);
+    const double n1 = m.s * n[0] + m.c * n[1] + (m.r[2] * f0 - m.r[0] * f2);
+    const double n2 = n[2] + (m.r[0] * f1 - m.r[1] * f0);
+    return {placement_rotate(Vec3(n0, n1, n2)), placement_rotate(Vec3(f0, f1, f2))};
   }
 
   /// H_{B_parent, B_child}(q) = placement * Rz(q)  (or * Tz(q) for a prismatic joint).

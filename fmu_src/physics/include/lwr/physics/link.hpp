@@ -24,8 +24,10 @@ class Link {
   std::vector<std::string> folded;  ///< URDF links fixed to it and folded into it
   RigidBodyInertia inertia;       ///< about B's origin, in B (all folded links included)
   ArticulatedInertia inertia_6x6; ///< the same as a 6x6 operator (set with set_inertia())
-  Vec3 com_B = Vec3::Zero();      ///< its centre of mass in B [m] (set with set_inertia())
-  Mat3 inertia_at_com_B = Mat3::Zero();  ///< its rotational inertia about the CoM, B's axes [kg.m^2] (idem)
+  /// The same about the centre of mass, as aba() uses it (set with set_inertia()): the CoM in
+  /// B [m] and the rotational inertia about it in B's axes [kg.m^2].
+  Vec3 com_B = Vec3::Zero();
+  Mat3 inertia_at_com_B = Mat3::Zero();
   Pose X_body_com;                ///< H_BC
   Pose X_body_link;               ///< H_BL
   std::vector<CollisionShape> collisions;  ///< shapes posed in the link frame L
