@@ -888,7 +888,7 @@
     </ScalarVariable>
     <!-- 198 -->
     <ScalarVariable name="absolute_tolerance" valueReference="1053" description="absolute tolerance of the adaptive solvers [rad, rad/s]" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-16" start="1e-08"/>
+      <Real min="1e-16" start="1e-07"/>
     </ScalarVariable>
     <!-- 199 -->
     <ScalarVariable name="fixed_step" valueReference="1054" description="step of the fixed-step solvers (rk4, euler)" causality="parameter" variability="fixed" initial="exact">

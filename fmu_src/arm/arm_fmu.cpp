@@ -40,6 +40,12 @@ constexpr int kJoints = LWR_ARM_JOINTS;
 constexpr double kDefaultWallStiffness = 1e6;  // [N.m/rad]
 constexpr double kDefaultWallDamping = 300.0;  // [N.m.s/rad]
 
+/// Default absolute tolerance [rad, rad/s]. With 1e-8 the joints that barely move (the wrist
+/// in motion 2, at 1e-4 rad) set the step for the whole arm: 1e-7 takes 8.4 instead of 9.7
+/// right-hand sides per 1 ms step on motion 2 and still ends 2.6e-6 rad from the reference
+/// (tests/bench/bench_arm_fmu; 1e-6 would end 8e-6 away, too close to the 1e-5 asked).
+constexpr double kDefaultAbsoluteTolerance = 1e-7;
+
 /// Every value of the variable table. Only doubles and 32-bit integers: no padding surprises
 /// in the saved bytes (checked below).
 struct Values {
@@ -68,7 +74,7 @@ struct Values {
   double payload_mass = 0.0;
   double payload_com[3] = {};
   double relative_tolerance = 1e-6;
-  double absolute_tolerance = 1e-8;
+  double absolute_tolerance = kDefaultAbsoluteTolerance;
   double fixed_step = 1e-4;
   std::int32_t solver = static_cast<std::int32_t>(Method::arkode_erk);
   std::int32_t max_steps = 100000;
@@ -206,7 +212,7 @@ class ArmModel final : public fmu::Model {
         .start(static_cast<int>(Method::arkode_erk)).description("integration method inside the FMU");
     t.real("relative_tolerance", 1052, &v.relative_tolerance).parameter().fixed().min(1e-14).max(1.0).start(1e-6)
         .description("relative tolerance of the adaptive solvers (fmi2SetupExperiment's tolerance overrides it)");
-    t.real("absolute_tolerance", 1053, &v.absolute_tolerance).parameter().fixed().min(1e-16).start(1e-8)
+    t.real("absolute_tolerance", 1053, &v.absolute_tolerance).parameter().fixed().min(1e-16).start(kDefaultAbsoluteTolerance)
         .description("absolute tolerance of the adaptive solvers [rad, rad/s]");
     t.real("fixed_step", 1054, &v.fixed_step).parameter().fixed().unit("s").min(1e-9).start(1e-4)
         .description("step of the fixed-step solvers (rk4, euler)");
