@@ -17,6 +17,7 @@
 #include <string>
 
 #include "lwr/physics/screw.hpp"
+#include "lwr/physics/sincos.hpp"
 
 namespace lwr::physics {
 
@@ -159,8 +160,7 @@ class Joint {
     m.r[0] = placement_p_J[0];
     m.r[1] = placement_p_J[1];
     if (type == Type::Revolute) {
-      m.c = std::cos(q);
-      m.s = std::sin(q);
+      sin_cos(q, m.s, m.c);
       m.r[2] = placement_p_J[2];
     } else {
       m.c = 1.0;
@@ -221,8 +221,7 @@ class Joint {
   LWR_INLINE Pose relative_pose(double q, double& c, double& s) const {
     Pose H;
     if (type == Type::Revolute) {
-      c = std::cos(q);
-      s = std::sin(q);
+      sin_cos(q, s, c);
       // placement.R * Rz(q): only the first two columns change.
       H.R.col(0) = c * placement.R.col(0) + s * placement.R.col(1);
       H.R.col(1) = -s * placement.R.col(0) + c * placement.R.col(1);

@@ -21,7 +21,11 @@ inline void sin_cos(double x, double& s, double& c) {
   constexpr double kPio2Hi = 1.5707963267341256e+00;   // 33 bits of pi/2
   constexpr double kPio2Mid = 6.0771005065061922e-11;  // the next 33 bits
   constexpr double kPio2Lo = 2.0222662487959506e-21;   // the rest
-  const double k = std::nearbyint(x * kTwoOverPi);
+  // Round to the nearest integer by adding and removing 1.5 * 2^52 (exact for |x| < 1e5 in the
+  // default rounding mode; std::nearbyint would be a library call).
+  constexpr double kShift = 6755399441055744.0;
+  volatile double shifted = x * kTwoOverPi + kShift;  // volatile: the compiler must not fold it
+  const double k = shifted - kShift;
   const double r = ((x - k * kPio2Hi) - k * kPio2Mid) - k * kPio2Lo;
   const double z = r * r;
   // Cephes sin.c / cos.c kernels on [-pi/4, pi/4].
