@@ -171,9 +171,10 @@ TEST_F(CliTest, RunSingleOfTheArmGivesTheTrajectoryOfSteppingItDirectly) {
 #endif
 }
 
-// TODO(contact FMU): a `run` of an .ssd connecting the arm's link positions to the contact
-// world FMU and its forces back, once that FMU is built here. The MassSpringDamper cannot be
-// the partner: none of its variables has a unit the arm's ports have.
+// A `run` of an .ssd connecting the arm with a second FMU (its link poses to the ContactWorld,
+// the contact wrenches back) is tests/scenarios/test_arm_on_table.cpp: it runs lwr-cosim on
+// resources/scenarios/arm_on_table.ssd. (The MassSpringDamper cannot be the arm's partner: none
+// of its variables has a unit the arm's ports have.)
 
 std::string ssd_text(const std::string& connections, const std::string& experiment) {
   return R"xml(<?xml version="1.0" encoding="UTF-8"?>
