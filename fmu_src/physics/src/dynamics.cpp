@@ -83,6 +83,61 @@ struct InertiaBlocks {
   Mat3 A, B, C;
 };
 
+/// An (x, y) pair: the part of a vector, or of a matrix column, that a rotation about z mixes.
+/// Mat3 is column major, so the x-y part of a column is two adjacent doubles.
+/// Working on the pairs lets Eigen use one SSE2 operation (baseline x86-64) for both.
+using XY = Eigen::Vector2d;
+using ConstXYMap = Eigen::Map<const XY, Eigen::Unaligned>;
+using XYMap = Eigen::Map<XY, Eigen::Unaligned>;
+LWR_INLINE ConstXYMap xy(const Mat3& M, int col) { return ConstXYMap(&M(0, col)); }
+LWR_INLINE XYMap xy(Mat3& M, int col) { return XYMap(&M(0, col)); }
+LWR_INLINE ConstXYMap xy(const Vec3& v) { return ConstXYMap(v.data()); }
+/// Rz(q) applied to an x-y pair, (c x - s y, s x + c y).
+LWR_INLINE XY rotate_z(double c, double s, const XY& v) { return c * v + s * XY(-v.y(), v.x()); }
+
+/// Writes column j of M as its x-y pair and its z entry, the widths in which the next pass reads
+/// it: a 16-byte load of data just written as two 8-byte stores cannot take the stores' values
+/// directly and waits for them to reach the cache (a stall of ~10 cycles on each).
+LWR_INLINE void store_column(Mat3& M, int j, double x, double y, double z) {
+  xy(M, j) = XY(x, y);
+  M(2, j) = z;
+}
+
+/// The same for a vector: its x-y pair, then z.
+LWR_INLINE void store_vector(Vec3& v, double x, double y, double z) {
+  XYMap(v.data()) = XY(x, y);
+  v[2] = z;
+}
+
+/// The rigid inertia (I_o, h, m) as an articulated inertia, A = I_o, B = [h]x, C = m 1.
+LWR_INLINE void store_rigid(const RigidBodyInertia& rigid, ArticulatedInertia& out) {
+  const Mat3& Io = rigid.rotational;
+  const Vec3& h = rigid.first_moment;
+  const double m = rigid.mass;
+  for (int j = 0; j < 3; ++j) store_column(out.A, j, Io(0, j), Io(1, j), Io(2, j));
+  store_column(out.B, 0, 0.0, h.z(), -h.y());
+  store_column(out.B, 1, -h.z(), 0.0, h.x());
+  store_column(out.B, 2, h.y(), -h.x(), 0.0);
+  store_column(out.C, 0, m, 0.0, 0.0);
+  store_column(out.C, 1, 0.0, m, 0.0);
+  store_column(out.C, 2, 0.0, 0.0, m);
+}
+
+/// The rigid inertia plus the blocks A, B, C (already in the same frame).
+LWR_INLINE void store_rigid_plus(const RigidBodyInertia& rigid, const Mat3& A, const Mat3& B, const Mat3& C,
+                                 ArticulatedInertia& out) {
+  const Mat3& Io = rigid.rotational;
+  const Vec3& h = rigid.first_moment;
+  const double m = rigid.mass;
+  for (int j = 0; j < 3; ++j) store_column(out.A, j, Io(0, j) + A(0, j), Io(1, j) + A(1, j), Io(2, j) + A(2, j));
+  store_column(out.B, 0, B(0, 0), B(1, 0) + h.z(), B(2, 0) - h.y());
+  store_column(out.B, 1, B(0, 1) - h.z(), B(1, 1), B(2, 1) + h.x());
+  store_column(out.B, 2, B(0, 2) + h.y(), B(1, 2) - h.x(), B(2, 2));
+  store_column(out.C, 0, C(0, 0) + m, C(1, 0), C(2, 0));
+  store_column(out.C, 1, C(0, 1), C(1, 1) + m, C(2, 1));
+  store_column(out.C, 2, C(0, 2), C(1, 2), C(2, 2) + m);
+}
+
 /// The parent's articulated inertia before its own projection, IA = (its rigid inertia) +
 /// R I R^T, and its bias wrench pA += R W, for the child's contribution I, W (about the parent
 /// origin, in J's axes) and R the placement rotation.
@@ -93,44 +148,40 @@ template <int rotation>
 void add_through_axis_rotation(const InertiaBlocks& I, const Wrench* W, const RigidBodyInertia& rigid,
                                ArticulatedInertia& out, Wrench* pA) {
   constexpr AxisRotation R = kAxisRotations.rotation[rotation];
+  // (R M R^T)(i, j), the entries of column j.
+  auto rotated = [&](const Mat3& M, int i, int j) { return R.sign[i] * R.sign[j] * M(R.perm[i], R.perm[j]); };
   const Mat3& Io = rigid.rotational;
   const Vec3& h = rigid.first_moment;
   const double m = rigid.mass;
   for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) {
-      const double sij = R.sign[i] * R.sign[j];
-      out.B(i, j) = sij * I.B(R.perm[i], R.perm[j]);
-      if (i > j) continue;  // A and C are symmetric
-      out.A(i, j) = out.A(j, i) = Io(i, j) + sij * I.A(R.perm[i], R.perm[j]);
-      out.C(i, j) = out.C(j, i) = sij * I.C(R.perm[i], R.perm[j]);
-    }
+    store_column(out.A, j, Io(0, j) + rotated(I.A, 0, j), Io(1, j) + rotated(I.A, 1, j),
+                 Io(2, j) + rotated(I.A, 2, j));
   // The rigid part of B and C: B = [h]x, C = m 1.
-  out.B(0, 1) -= h.z();
-  out.B(0, 2) += h.y();
-  out.B(1, 0) += h.z();
-  out.B(1, 2) -= h.x();
-  out.B(2, 0) -= h.y();
-  out.B(2, 1) += h.x();
-  out.C(0, 0) += m;
-  out.C(1, 1) += m;
-  out.C(2, 2) += m;
+  store_column(out.B, 0, rotated(I.B, 0, 0), rotated(I.B, 1, 0) + h.z(), rotated(I.B, 2, 0) - h.y());
+  store_column(out.B, 1, rotated(I.B, 0, 1) - h.z(), rotated(I.B, 1, 1), rotated(I.B, 2, 1) + h.x());
+  store_column(out.B, 2, rotated(I.B, 0, 2) + h.y(), rotated(I.B, 1, 2) - h.x(), rotated(I.B, 2, 2));
+  store_column(out.C, 0, rotated(I.C, 0, 0) + m, rotated(I.C, 1, 0), rotated(I.C, 2, 0));
+  store_column(out.C, 1, rotated(I.C, 0, 1), rotated(I.C, 1, 1) + m, rotated(I.C, 2, 1));
+  store_column(out.C, 2, rotated(I.C, 0, 2), rotated(I.C, 1, 2), rotated(I.C, 2, 2) + m);
   if (!pA) return;
-  for (int i = 0; i < 3; ++i) {
-    pA->moment[i] += R.sign[i] * W->moment[R.perm[i]];
-    pA->force[i] += R.sign[i] * W->force[R.perm[i]];
-  }
+  auto rotated_entry = [&](const Vec3& v, int i) { return R.sign[i] * v[R.perm[i]]; };
+  const Vec3& n = W->moment;
+  const Vec3& f = W->force;
+  store_vector(pA->moment, pA->moment[0] + rotated_entry(n, 0), pA->moment[1] + rotated_entry(n, 1),
+               pA->moment[2] + rotated_entry(n, 2));
+  store_vector(pA->force, pA->force[0] + rotated_entry(f, 0), pA->force[1] + rotated_entry(f, 1),
+               pA->force[2] + rotated_entry(f, 2));
 }
 
 /// The same for a general placement rotation.
 void add_through_rotation(const Mat3& R, const InertiaBlocks& I, const Wrench* W, const RigidBodyInertia& rigid,
                           ArticulatedInertia& out, Wrench* pA) {
-  out = ArticulatedInertia::from(rigid);
-  out.A += detail::rotate_symmetric(R, I.A);
-  out.B += detail::rotate_general(R, I.B);
-  out.C += detail::rotate_symmetric(R, I.C);
+  store_rigid_plus(rigid, detail::rotate_symmetric(R, I.A), detail::rotate_general(R, I.B),
+                   detail::rotate_symmetric(R, I.C), out);
   if (!pA) return;
-  pA->moment += R * W->moment;
-  pA->force += R * W->force;
+  const Vec3 n = R * W->moment, f = R * W->force;
+  store_vector(pA->moment, pA->moment[0] + n[0], pA->moment[1] + n[1], pA->moment[2] + n[2]);
+  store_vector(pA->force, pA->force[0] + f[0], pA->force[1] + f[1], pA->force[2] + f[2]);
 }
 
 using AddThroughAxisRotation = void (*)(const InertiaBlocks&, const Wrench*, const RigidBodyInertia&,
@@ -190,18 +241,6 @@ LWR_INLINE void shift_to_parent(const Vec3& r, InertiaBlocks& I, Wrench* W) {
   if (r.y() != 0.0) shift_along_axis<1>(r.y(), I, W);
   if (r.z() != 0.0) shift_along_axis<2>(r.z(), I, W);
 }
-
-/// An (x, y) pair: the part of a vector, or of a matrix column, that a rotation about z mixes.
-/// Mat3 is column major, so the x-y part of a column is two adjacent doubles.
-/// Working on the pairs lets Eigen use one SSE2 operation (baseline x86-64) for both.
-using XY = Eigen::Vector2d;
-using ConstXYMap = Eigen::Map<const XY, Eigen::Unaligned>;
-using XYMap = Eigen::Map<XY, Eigen::Unaligned>;
-LWR_INLINE ConstXYMap xy(const Mat3& M, int col) { return ConstXYMap(&M(0, col)); }
-LWR_INLINE XYMap xy(Mat3& M, int col) { return XYMap(&M(0, col)); }
-LWR_INLINE ConstXYMap xy(const Vec3& v) { return ConstXYMap(v.data()); }
-/// Rz(q) applied to an x-y pair, (c x - s y, s x + c y).
-LWR_INLINE XY rotate_z(double c, double s, const XY& v) { return c * v + s * XY(-v.y(), v.x()); }
 
 /// Rz M Rz^T for the three blocks of an articulated inertia (c = cos q, s = sin q): the rows mix
 /// (each column's x-y pair turns), then the x and y columns.
@@ -376,6 +415,44 @@ LWR_INLINE void momentum(const RigidBodyInertia& M, const Twist& T, Wrench& W) {
   set(W.force, m * v0 - (h1 * w2 - h2 * w1), m * v1 - (h2 * w0 - h0 * w2), m * v2 - (h0 * w1 - h1 * w0));
 }
 
+/// relative_pose(q) from the joint's Motion at q, without computing sin and cos again:
+/// R = placement.R Rz(c, s), p = placement.R r.
+LWR_INLINE Pose pose_from_motion(const Joint& joint, const Joint::Motion& m) {
+  const Mat3& P = joint.placement.R;
+  Pose X;
+  X.R.col(0) = m.c * P.col(0) + m.s * P.col(1);
+  X.R.col(1) = m.c * P.col(1) - m.s * P.col(0);
+  X.R.col(2) = P.col(2);
+  X.p = P * m.r;
+  return X;
+}
+
+/// F <- the wrench F on body j (about its origin) as its parent sees it: Joint::wrench_to_parent()
+/// for an axis-aligned placement, adjoint_dual() of the whole pose X otherwise (fewer operations
+/// than the factored form when the placement rotation is general). Both store F entry by entry,
+/// so that the next step's loads always match the stores (see store_column()).
+LWR_INLINE void carry_wrench(const Joint& joint, const Joint::Motion& m, const Pose& X, Wrench& F) {
+  double n0, n1, n2, f0, f1, f2;
+  if (joint.placement_axis_rotation >= 0) {
+    const Wrench W = joint.wrench_to_parent(m, F);
+    n0 = W.moment[0], n1 = W.moment[1], n2 = W.moment[2];
+    f0 = W.force[0], f1 = W.force[1], f2 = W.force[2];
+  } else {
+    const Mat3& R = X.R;
+    const Vec3& p = X.p;
+    const Vec3& n = F.moment;
+    const Vec3& f = F.force;
+    f0 = R(0, 0) * f[0] + R(0, 1) * f[1] + R(0, 2) * f[2];
+    f1 = R(1, 0) * f[0] + R(1, 1) * f[1] + R(1, 2) * f[2];
+    f2 = R(2, 0) * f[0] + R(2, 1) * f[1] + R(2, 2) * f[2];
+    n0 = R(0, 0) * n[0] + R(0, 1) * n[1] + R(0, 2) * n[2] + (p[1] * f2 - p[2] * f1);
+    n1 = R(1, 0) * n[0] + R(1, 1) * n[1] + R(1, 2) * n[2] + (p[2] * f0 - p[0] * f2);
+    n2 = R(2, 0) * n[0] + R(2, 1) * n[1] + R(2, 2) * n[2] + (p[0] * f1 - p[1] * f0);
+  }
+  set(F.moment, n0, n1, n2);
+  set(F.force, f0, f1, f2);
+}
+
 /// True when every entry is +0.0, tested on the bits (one OR instead of six comparisons): an
 /// idle collision port sends exact zeros. Anything else (-0.0 and NaN included) is transformed.
 LWR_INLINE bool is_exactly_zero(const Wrench& W) {
@@ -395,12 +472,12 @@ LWR_FLATTEN void rnea(const SerialChain& chain, Workspace& ws, ConstVectorRef q,
   const Link* links = chain.links.data();
   Workspace::Body* body = ws.body.data();
   Twist* twist = ws.twist.data();
-  for (int i = 0; i < n; ++i) joints[i].motion(q[i], body[i].motion);
   const Twist a_base = base_acceleration(chain);
   // Outward: twists and accelerations of each body.
   for (int i = 0; i < n; ++i) {
     const Joint& joint = joints[i];
     Workspace::Body& b = body[i];
+    joint.motion(q[i], b.motion);
     Twist T = i == 0 ? Twist::Zero() : joint.twist_to_child(b.motion, twist[i - 1]);
     Twist a = joint.twist_to_child(b.motion, i == 0 ? a_base : body[i - 1].a);
     // T += S qd, a += S qdd + T x S qd, with S = e_z: (omega x e_z) qd = (omega_y, -omega_x, 0) qd.
@@ -436,18 +513,26 @@ LWR_FLATTEN void crba(const SerialChain& chain, Workspace& ws, ConstVectorRef q,
   const Joint* joints = chain.joints.data();
   const Link* links = chain.links.data();
   Workspace::Body* body = ws.body.data();
-  for (int i = 0; i < n; ++i) joints[i].motion(q[i], body[i].motion);
   // Composite inertias: each body plus everything beyond it, in its own frame (body[i].I).
-  body[n - 1].I = ArticulatedInertia::from(links[n - 1].inertia);
+  store_rigid(links[n - 1].inertia, body[n - 1].I);
   for (int i = n - 1; i > 0; --i) {
     const Joint& joint = joints[i];
-    const Joint::Motion& m = body[i].motion;
-    // Seen from the parent: rotated by Rz(q) into J's axes, shifted to the parent origin, then
-    // rotated into the parent's axes and added to its rigid inertia.
-    InertiaBlocks I;
-    rotate_about_z(m.c, m.s, body[i].I, I);
-    shift_to_parent(m.r, I, nullptr);
-    add_to_parent(joint, I, nullptr, links[i - 1].inertia, body[i - 1].I, nullptr);
+    Joint::Motion& m = body[i].motion;
+    joint.motion(q[i], m);
+    if (joint.placement_axis_rotation >= 0) {
+      // Rotated by Rz(q) into J's axes, shifted to the parent origin, then rotated into the
+      // parent's axes (an axis permutation) and added to its rigid inertia.
+      InertiaBlocks I;
+      rotate_about_z(m.c, m.s, body[i].I, I);
+      shift_to_parent(m.r, I, nullptr);
+      add_to_parent(joint, I, nullptr, links[i - 1].inertia, body[i - 1].I, nullptr);
+    } else {
+      // A general placement: one rotation by the whole placement.R Rz(q), then the shift. The
+      // pose is kept for the mass matrix below, where it is also the cheaper form.
+      ws.X_parent_body[i] = pose_from_motion(joint, m);
+      const ArticulatedInertia Ic = transform_to_parent(ws.X_parent_body[i], body[i].I);
+      store_rigid_plus(links[i - 1].inertia, Ic.A, Ic.B, Ic.C, body[i - 1].I);
+    }
   }
   for (int i = 0; i < n; ++i) {
     // Wrench needed to give the composite body beyond joint i a unit rate of joint i,
@@ -457,7 +542,7 @@ LWR_FLATTEN void crba(const SerialChain& chain, Workspace& ws, ConstVectorRef q,
                                                        : Wrench{I.B.col(2), I.C.col(2)};
     M(i, i) = joints[i].torque(F);
     for (int j = i; j > 0; --j) {
-      F = joints[j].wrench_to_parent(body[j].motion, F);
+      carry_wrench(joints[j], body[j].motion, ws.X_parent_body[j], F);
       M(i, j - 1) = M(j - 1, i) = joints[j - 1].torque(F);
     }
   }
@@ -472,14 +557,12 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
   Workspace::Body* body = ws.body.data();
   Twist* twist = ws.twist.data();
   double* inv_D = ws.D_inverse.data();
-  // The joints' motions first: sin and cos are library calls, which would otherwise force the
-  // loop below to keep its values in memory.
-  for (int i = 0; i < n; ++i) joints[i].motion(q[i], body[i].motion);
   // body[i].I is IA_i, body[i].f is pA_i.
   // Pass 1, outward: twists, velocity-product accelerations, rigid-body bias wrenches.
   for (int i = 0; i < n; ++i) {
     const Joint& joint = joints[i];
     Workspace::Body& b = body[i];
+    joint.motion(q[i], b.motion);
     Twist T = i == 0 ? Twist::Zero() : joint.twist_to_child(b.motion, twist[i - 1]);
     const double qd_i = qd[i];
     // c = T x (S qd): with S = e_z, (omega x e_z) qd = (omega_y, -omega_x, 0) qd.
@@ -499,16 +582,7 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
   }
   // Pass 2, inward: articulated inertias and bias wrenches, each joint's free direction
   // projected out before the body is seen through the joint by its parent.
-  {
-    // The tip body: its rigid inertia, A = I_o, B = [h]x, C = m 1.
-    const RigidBodyInertia& M = links[n - 1].inertia;
-    const Vec3& h = M.first_moment;
-    ArticulatedInertia& tip = body[n - 1].I;
-    tip.A = M.rotational;
-    tip.B << 0.0, -h.z(), h.y(), h.z(), 0.0, -h.x(), -h.y(), h.x(), 0.0;
-    tip.C.setZero();
-    tip.C.diagonal().setConstant(M.mass);
-  }
+  store_rigid(links[n - 1].inertia, body[n - 1].I);  // the tip body: its rigid inertia
   for (int i = n - 1; i > 0; --i) {
     const Joint& joint = joints[i];
     Workspace::Body& b = body[i];
