@@ -8,6 +8,8 @@
 #include <fstream>
 #include <limits>
 
+#include <unistd.h>
+
 #include "arm_runner.hpp"
 
 namespace lwr::arm::testing {
@@ -99,7 +101,8 @@ std::pair<fmi2Status, std::string> initialise_with(const std::string& robot_desc
 }
 
 std::string temporary_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  // The process id keeps parallel test processes (ctest -j) from sharing a file.
+  const std::string path = ::testing::TempDir() + std::to_string(::getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }

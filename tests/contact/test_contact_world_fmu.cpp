@@ -10,6 +10,8 @@
 #include <memory>
 #include <thread>
 
+#include <unistd.h>
+
 #include "fmu_test_support.hpp"
 
 namespace {
@@ -40,7 +42,10 @@ class ContactWorldFmu : public ::testing::Test {
 
   /// A scene file in the test's temporary folder, returned as an absolute path.
   static std::string scene_file(const std::string& name, const std::string& xml) {
-    const auto dir = std::filesystem::temp_directory_path() / "lwr_contact_world_fmu_test";
+    // One folder per process: ctest runs the tests of this file in parallel processes, and a
+    // file that another process is rewriting reads as empty.
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("lwr_contact_world_fmu_test_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const auto path = dir / name;
     std::ofstream(path) << xml;
