@@ -80,6 +80,37 @@ std::string generated_chain_urdf(int n, unsigned seed) {
   return s.str();
 }
 
+std::string aligned_chain_urdf(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  const char* axes[] = {"0 0 1", "0 1 0", "1 0 0", "0 -1 0", "-1 0 0", "0 0 -1"};
+  const char* rpys[] = {"0 0 0", "1.5707963267948966 0 0", "0 1.5707963267948966 0", "0 0 -1.5707963267948966",
+                        "3.141592653589793 0 0"};
+  std::ostringstream s;
+  s.precision(17);
+  s << "<robot name=\"aligned" << n << "\"><link name=\"link0\"/>";
+  for (int i = 1; i <= n; ++i) {
+    const bool prismatic = i % 3 == 0;
+    std::string offset = "0 0 0";
+    const double d = 0.08 + 0.04 * uni(rng);
+    if (i % 3 == 0) offset = std::to_string(d) + " 0 0";
+    else if (i % 3 == 1) offset = "0 " + std::to_string(d) + " 0";
+    else offset = "0 0 " + std::to_string(d);
+    s << "<joint name=\"joint" << i << "\" type=\"" << (prismatic ? "prismatic" : "revolute") << "\"><parent link=\"link"
+      << i - 1 << "\"/><child link=\"link" << i << "\"/><origin xyz=\"" << offset << "\" rpy=\"" << rpys[i % 5]
+      << "\"/><axis xyz=\"" << axes[(i * 7) % 6] << "\"/><limit lower=\"" << (prismatic ? -0.3 : -2.5) << "\" upper=\""
+      << (prismatic ? 0.3 : 2.5) << "\" effort=\"100\" velocity=\"2\"/></joint>";
+    const double a = 0.03 + 0.02 * uni(rng), b = 0.04 + 0.02 * uni(rng), c = 0.08 + 0.02 * uni(rng);
+    const double m = 1.0 + 0.5 * uni(rng);
+    s << "<link name=\"link" << i << "\"><inertial><origin xyz=\"" << 0.02 * uni(rng) << " " << 0.02 * uni(rng) << " "
+      << 0.05 + 0.01 * uni(rng) << "\" rpy=\"" << uni(rng) << " " << uni(rng) << " " << uni(rng) << "\"/><mass value=\"" << m
+      << "\"/><inertia ixx=\"" << m * (b * b + c * c) / 12 << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << m * (a * a + c * c) / 12
+      << "\" iyz=\"0\" izz=\"" << m * (a * a + b * b) / 12 << "\"/></inertial></link>";
+  }
+  s << "</robot>";
+  return s.str();
+}
+
 State random_state(const SerialChain& chain, std::mt19937& rng) {
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   const int n = chain.dof();

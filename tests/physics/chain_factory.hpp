@@ -30,6 +30,11 @@ std::string pendulum_urdf(const PendulumParameters& p);
 /// off-diagonal terms and rotated inertial frames (seeded, so every run is the same).
 std::string generated_chain_urdf(int n, unsigned seed);
 
+/// A chain of n joints, every third one prismatic, with axes along +-x, +-y, +-z, origins offset
+/// along one axis and rotated by multiples of 90 deg: the axis-aligned placements the
+/// dynamics specialise (each offset axis x, y, z occurs), with general inertias.
+std::string aligned_chain_urdf(int n, unsigned seed);
+
 /// A random state within the joint limits of the chain.
 struct State {
   VectorX q, qd, qdd, tau;

@@ -98,3 +98,31 @@ TEST(JointEffects, CoulombIsSmoothAndOpposesMotion) {
 
 }  // namespace
 }  // namespace lwr::physics::testing
+
+namespace lwr::physics::testing {
+namespace {
+
+TEST(SerialChain, TheAlignedTestChainTakesTheSpecialisedPaths) {
+  // The dynamics tests run this chain to cover the axis-aligned kernels with prismatic joints
+  // and offsets along each axis; make sure it really is that chain.
+  const SerialChain chain = SerialChain::from_description(parse_urdf(aligned_chain_urdf(12, 5), "aligned12.urdf"));
+  int prismatic = 0;
+  bool offset_axis[3] = {false, false, false};
+  for (const auto& j : chain.joints) {
+    EXPECT_TRUE(j.placement_is_permutation) << j.name;
+    EXPECT_GE(j.placement_axis_rotation, 0) << j.name;
+    if (j.type == Joint::Type::Prismatic) ++prismatic;
+    int nonzero = 0, axis = 0;
+    for (int k = 0; k < 3; ++k)
+      if (j.placement.p[k] != 0.0) {
+        ++nonzero;
+        axis = k;
+      }
+    if (nonzero == 1) offset_axis[axis] = true;
+  }
+  EXPECT_EQ(prismatic, 4);
+  EXPECT_TRUE(offset_axis[0] && offset_axis[1] && offset_axis[2]);
+}
+
+}  // namespace
+}  // namespace lwr::physics::testing

@@ -25,7 +25,8 @@ struct Case {
 std::vector<Case> cases() {
   return {{"arm", read_urdf(arm_urdf_path())},
           {"arm_with_gripper", parse_urdf(arm_with_gripper_urdf(), "gripper.urdf")},
-          {"chain14", parse_urdf(generated_chain_urdf(14, 7), "chain14.urdf")}};
+          {"chain14", parse_urdf(generated_chain_urdf(14, 7), "chain14.urdf")},
+          {"aligned12", parse_urdf(aligned_chain_urdf(12, 3), "aligned12.urdf")}};
 }
 
 class AgainstKdl : public ::testing::TestWithParam<int> {};
@@ -104,7 +105,7 @@ TEST(AgainstKdlControl, DetectsAMillionthOfAKilogram) {
   EXPECT_GT(err, kRelTol);
 }
 
-INSTANTIATE_TEST_SUITE_P(Chains, AgainstKdl, ::testing::Values(0, 1, 2),
+INSTANTIATE_TEST_SUITE_P(Chains, AgainstKdl, ::testing::Values(0, 1, 2, 3),
                          [](const auto& info) { return cases()[info.param].name; });
 
 }  // namespace

@@ -14,7 +14,8 @@ namespace {
 std::vector<std::pair<std::string, SerialChain>> chains() {
   return {{"arm", SerialChain::from_description(read_urdf(arm_urdf_path()))},
           {"arm_with_gripper", SerialChain::from_description(parse_urdf(arm_with_gripper_urdf(), "gripper.urdf"))},
-          {"chain14", SerialChain::from_description(parse_urdf(generated_chain_urdf(14, 11), "chain14.urdf"))}};
+          {"chain14", SerialChain::from_description(parse_urdf(generated_chain_urdf(14, 11), "chain14.urdf"))},
+          {"aligned12", SerialChain::from_description(parse_urdf(aligned_chain_urdf(12, 5), "aligned12.urdf"))}};
 }
 
 TEST(Dynamics, AbaInvertsRnea) {
