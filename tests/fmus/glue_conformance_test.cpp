@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -475,6 +476,57 @@ TEST_F(Glue, StatesRestoreStringsIntegersAndTheStateMachine) {
   EXPECT_EQ(instance->exit_initialization_mode(), fmi2OK);
   EXPECT_EQ(instance->do_step(0.0, 0.1), fmi2OK);
   fmu().fmi2FreeFMUstate(instance->component(), &in_initialization);
+}
+
+/// A serialized state of `instance` with the model's first double (GlueProbe's u, the first
+/// member of its Values) replaced by `u`. The model's bytes follow the glue's header of
+/// 72 bytes plus the GUID (instance.hpp).
+std::vector<fmi2Byte> serialized_with_u(const FmuBinary& fmu, const FmuInstance& instance,
+                                        const std::string& guid, double u) {
+  fmi2FMUstate state = nullptr;
+  std::size_t size = 0;
+  EXPECT_EQ(fmu.fmi2GetFMUstate(instance.component(), &state), fmi2OK);
+  EXPECT_EQ(fmu.fmi2SerializedFMUstateSize(instance.component(), state, &size), fmi2OK);
+  std::vector<fmi2Byte> bytes(size);
+  EXPECT_EQ(fmu.fmi2SerializeFMUstate(instance.component(), state, bytes.data(), size), fmi2OK);
+  fmu.fmi2FreeFMUstate(instance.component(), &state);
+  std::memcpy(bytes.data() + 72 + guid.size(), &u, sizeof u);
+  return bytes;
+}
+
+// Found by tests/fuzz (serialized_state_LwrArm): a state deserialized from damaged bytes
+// was taken as it came, and its values read back non-finite with fmi2OK.
+TEST_F(Glue, AStateHoldingValuesThatSettingWouldRefuseIsRefusedAndChangesNothing) {
+  for (const double u : {std::nan(""), std::numeric_limits<double>::infinity(), 1000.0}) {
+    auto instance = started();
+    ASSERT_EQ(instance->do_step(0.0, 0.5), fmi2OK);
+    const double x = instance->real(vr("x"));
+    const auto bytes = serialized_with_u(fmu(), *instance, md_->guid, u);
+    fmi2FMUstate state = nullptr;
+    ASSERT_EQ(fmu().fmi2DeSerializeFMUstate(instance->component(), bytes.data(), bytes.size(), &state), fmi2OK)
+        << "the glue's own part of the bytes is intact";
+    EXPECT_EQ(fmu().fmi2SetFMUstate(instance->component(), state), fmi2Error) << u;
+    EXPECT_TRUE(instance->logged("the model refused the state: \"u\" (vr 1): value")) << instance->log_text();
+    EXPECT_EQ(instance->real(vr("x")), x) << "the instance goes on as it was";
+    EXPECT_EQ(instance->real(vr("u")), 1.0);
+    EXPECT_EQ(instance->do_step(0.5, 0.5), fmi2OK) << "and can still step";
+    fmu().fmi2FreeFMUstate(instance->component(), &state);
+  }
+}
+
+// Found by tests/fuzz (serialized_state_LwrArm): finite but absurd values (there, a restored
+// state) made outputs overflow, and they were returned with fmi2OK.
+TEST_F(Glue, AnOutputTheModelCannotComputeFinitelyIsAnErrorNamingIt) {
+  auto instance = started();
+  ASSERT_EQ(instance->set_real(vr("gain"), std::numeric_limits<double>::max()), fmi2OK);
+  ASSERT_EQ(instance->set_real(vr("u"), 100.0), fmi2OK);
+  double y = 0.0;
+  const fmi2ValueReference y_vr = vr("y");
+  EXPECT_EQ(fmu().fmi2GetReal(instance->component(), &y_vr, 1, &y), fmi2Error);
+  EXPECT_TRUE(instance->logged("\"y\" (vr 2) is inf: the model cannot compute it")) << instance->log_text();
+  EXPECT_TRUE(instance->logged("(the instance is now in the Error state)"));
+  EXPECT_EQ(instance->do_step(0.0, 0.1), fmi2Error);
+  EXPECT_EQ(fmu().fmi2Reset(instance->component()), fmi2OK) << "an Error state is left by a reset";
 }
 
 // ---- logging ----

@@ -415,6 +415,16 @@ void Instance::refresh_outputs() {
   if (outputs_stale_ && phase_ != kError) {
     model_->compute_outputs();
     outputs_stale_ = false;
+    // No Real leaves the FMU non-finite with fmi2OK: inputs, parameters or a state that the
+    // model's arithmetic overflows on (finite, but absurd) are an error of this call.
+    for (const Variable& v : table_.variables()) {
+      const auto* real = std::get_if<RealAccess>(&v.access);
+      if (real == nullptr) continue;
+      if (const double x = real->get(); !std::isfinite(x)) {
+        throw std::runtime_error(quoted(v) + " (vr " + std::to_string(v.vr) + ") is " + format_real(x) +
+                                 ": the model cannot compute it from these inputs, parameters and state");
+      }
+    }
   }
 }
 
@@ -696,36 +706,42 @@ struct StringStorage {
   }
 };
 
+/// Why fmi2SetReal refuses `x` for `v`, or nothing.
+std::optional<std::string> real_refusal(const ModelInfo& info, const Variable& v, double x) {
+  if (!std::isfinite(x)) return "value " + format_real(x) + " is not finite";
+  return outside_bounds(info, v, x);
+}
+
+/// Why fmi2SetInteger refuses `x` for `v`, or nothing.
+std::optional<std::string> integer_refusal(const ModelInfo& info, const Variable& v, fmi2Integer x) {
+  if (v.type == VariableType::enumeration) {
+    const EnumerationType* type = find_enumeration_type(info, v.declared_type);
+    const bool item = std::any_of(type->items.begin(), type->items.end(),
+                                  [x](const EnumerationItem& i) { return i.value == x; });
+    if (!item) {
+      std::string names;
+      for (const EnumerationItem& i : type->items) {
+        names += (names.empty() ? "" : ", ") + i.name + " = " + std::to_string(i.value);
+      }
+      return std::to_string(x) + " is not an item of " + type->name + " (" + names + ")";
+    }
+  }
+  return outside_bounds(info, v, x);
+}
+
 }  // namespace
 
 fmi2Status Instance::set_real(const fmi2ValueReference vr[], std::size_t nvr,
                               const fmi2Real value[]) {
   const ModelInfo& info = definition_.info;
-  auto check = [&info](const Variable& v, fmi2Real x) -> std::optional<std::string> {
-    if (!std::isfinite(x)) return "value " + format_real(x) + " is not finite";
-    return outside_bounds(info, v, x);
-  };
+  auto check = [&info](const Variable& v, fmi2Real x) { return real_refusal(info, v, x); };
   return set_values(vr, nvr, value, VariableType::real, "Real", check, RealStorage{});
 }
 
 fmi2Status Instance::set_integer(const fmi2ValueReference vr[], std::size_t nvr,
                                  const fmi2Integer value[]) {
   const ModelInfo& info = definition_.info;
-  auto check = [&info](const Variable& v, fmi2Integer x) -> std::optional<std::string> {
-    if (v.type == VariableType::enumeration) {
-      const EnumerationType* type = find_enumeration_type(info, v.declared_type);
-      const bool item = std::any_of(type->items.begin(), type->items.end(),
-                                    [x](const EnumerationItem& i) { return i.value == x; });
-      if (!item) {
-        std::string names;
-        for (const EnumerationItem& i : type->items) {
-          names += (names.empty() ? "" : ", ") + i.name + " = " + std::to_string(i.value);
-        }
-        return std::to_string(x) + " is not an item of " + type->name + " (" + names + ")";
-      }
-    }
-    return outside_bounds(info, v, x);
-  };
+  auto check = [&info](const Variable& v, fmi2Integer x) { return integer_refusal(info, v, x); };
   return set_values(vr, nvr, value, VariableType::integer, "Integer", check, IntegerStorage{});
 }
 
@@ -750,6 +766,19 @@ fmi2Status Instance::set_string(const fmi2ValueReference vr[], std::size_t nvr,
 }
 
 // ---- FMU state ----
+
+std::optional<std::string> Instance::invalid_value() const {
+  const ModelInfo& info = definition_.info;
+  for (const Variable& v : table_.variables()) {
+    std::optional<std::string> why;
+    if (const auto* real = std::get_if<RealAccess>(&v.access)) why = real_refusal(info, v, real->get());
+    if (const auto* integer = std::get_if<IntegerAccess>(&v.access)) {
+      why = integer_refusal(info, v, integer->get());
+    }
+    if (why) return quoted(v) + " (vr " + std::to_string(v.vr) + "): " + *why;
+  }
+  return std::nullopt;
+}
 
 Snapshot Instance::capture() const {
   Snapshot s;
@@ -804,6 +833,12 @@ fmi2Status Instance::set_fmu_state(fmi2FMUstate state) {
   std::vector<std::uint8_t> backup;
   StateWriter writer(backup);
   model_->save_state(writer);
+  auto refuse = [&](const std::string& why) {
+    StateReader reader(backup.data(), backup.size());
+    model_->restore_state(reader);
+    outputs_stale_ = true;
+    return reject("the model refused the state: " + why);
+  };
   try {
     StateReader reader(s->model_bytes.data(), s->model_bytes.size());
     model_->restore_state(reader);
@@ -811,11 +846,17 @@ fmi2Status Instance::set_fmu_state(fmi2FMUstate state) {
       throw StateFormatError(std::to_string(reader.remaining()) +
                              " bytes of model state left over");
     }
-  } catch (const StateFormatError& e) {
-    StateReader reader(backup.data(), backup.size());
-    model_->restore_state(reader);
-    return reject(std::string("the model refused the state: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A state deserialized from damaged or forged bytes can hold anything the model cannot
+    // take (a robot description that is not there, settings its solver refuses).
+    return refuse(e.what());
   }
+  // Nor may it hold values that fmi2SetXxx would refuse: non-finite numbers, values outside
+  // their bounds, unknown enumeration items, parameters the model rejects.
+  if (auto why = invalid_value()) return refuse(*why);
+  if (auto why = model_->check_parameters()) return refuse("invalid parameters: " + *why);
   phase_ = s->phase;
   time_ = s->time;
   start_time_ = s->start_time;

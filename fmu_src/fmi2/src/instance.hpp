@@ -172,6 +172,9 @@ class Instance {
                         Apply&& apply);
   fmi2Status status_not_available(int kind, const char* type_name);
 
+  /// The first variable whose value fmi2SetXxx would refuse (after a state was restored), with
+  /// why; or nothing.
+  std::optional<std::string> invalid_value() const;
   Snapshot capture() const;
   Snapshot* owned(fmi2FMUstate state) const;
 
