@@ -312,6 +312,10 @@ class ArmModel final : public fmu::Model {
 
   void restore_state(fmu::StateReader& in) override {
     values_ = in.read<Values>();
+    // The bytes may come from a damaged or forged serialization, and everything below takes
+    // the solver to be one of the enumeration's (the glue checks the other values afterwards).
+    if (!integrator::method_from_int(values_.solver))
+      throw fmu::StateFormatError("solver " + std::to_string(values_.solver) + " is not a known method");
     started_ = in.read<std::uint8_t>() != 0;
     robot_description_ = in.read_string();
     start_time_ = in.read<double>();

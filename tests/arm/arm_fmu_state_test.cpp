@@ -3,6 +3,7 @@
 // fresh instance, for every solver.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <thread>
 
@@ -93,6 +94,49 @@ TEST_P(EverySolver, SerializedStateContinuesInAFreshInstance) {
 INSTANTIATE_TEST_SUITE_P(Solvers, EverySolver,
                          ::testing::Values(Solver::cvode_bdf, Solver::cvode_adams, Solver::arkode_erk,
                                            Solver::arkode_dirk, Solver::rk4, Solver::euler));
+
+/// The serialized state of an arm initialised with `solver`, not stepped.
+std::vector<fmi2Byte> initialised_state(Solver solver) {
+  FmuInstance arm(arm_binary(), arm_description().guid, arm_resource_uri());
+  RunSettings s;
+  s.solver = solver;
+  configure(arm, s);
+  fmi2FMUstate state = nullptr;
+  EXPECT_EQ(arm.fmu().fmi2GetFMUstate(arm.component(), &state), fmi2OK);
+  size_t size = 0;
+  EXPECT_EQ(arm.fmu().fmi2SerializedFMUstateSize(arm.component(), state, &size), fmi2OK);
+  std::vector<fmi2Byte> bytes(size);
+  EXPECT_EQ(arm.fmu().fmi2SerializeFMUstate(arm.component(), state, bytes.data(), size), fmi2OK);
+  arm.fmu().fmi2FreeFMUstate(arm.component(), &state);
+  return bytes;
+}
+
+// Restoring a damaged state used the solver it held before checking it: the enumeration's
+// value was taken from an empty optional. The field is found as the only bytes in which the
+// states of two solvers differ.
+TEST(ArmState, AStateWithAnUnknownSolverIsRefusedAndChangesNothing) {
+  const auto bdf = initialised_state(Solver::cvode_bdf);
+  auto bytes = initialised_state(Solver::rk4);
+  ASSERT_EQ(bdf.size(), bytes.size());
+  std::vector<std::size_t> differ;
+  for (std::size_t i = 0; i < bytes.size(); ++i)
+    if (bytes[i] != bdf[i]) differ.push_back(i);
+  ASSERT_EQ(differ.size(), 1u) << "the solver's int32 (0 and 4 differ in one byte)";
+  const std::int32_t unknown = 99;
+  std::memcpy(bytes.data() + differ.front(), &unknown, sizeof unknown);
+
+  FmuInstance arm(arm_binary(), arm_description().guid, arm_resource_uri());
+  configure(arm, RunSettings{});
+  step_motion1(arm, 0.0, 10);
+  const auto before = read_state(arm);
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(arm.fmu().fmi2DeSerializeFMUstate(arm.component(), bytes.data(), bytes.size(), &state), fmi2OK);
+  EXPECT_EQ(arm.fmu().fmi2SetFMUstate(arm.component(), state), fmi2Error);
+  EXPECT_TRUE(arm.logged("solver 99 is not a known method")) << arm.log_text();
+  EXPECT_TRUE(bit_identical(read_state(arm), before));
+  step_motion1(arm, 0.01, 10);
+  arm.fmu().fmi2FreeFMUstate(arm.component(), &state);
+}
 
 TEST(ArmState, ParallelInstancesAreBitIdenticalToOneAlone) {
   RunSettings s;
