@@ -1,6 +1,10 @@
 // The URDF reader: the arm's file reads as the README describes it, and every kind of bad
 // description fails with a message that names the file, the element and the problem.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <cstdio>
+#include <cstdlib>
 
 #include <fstream>
 
@@ -111,6 +115,32 @@ TEST(UrdfReader, MissingFile) {
     FAIL();
   } catch (const DescriptionError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf: cannot open"), std::string::npos) << e.what();
+  }
+}
+
+// The robot description is a parameter anyone can set; a FIFO or a device named there was
+// read forever (found by tests/fuzz: robot_description = /dev/zero ran the arm FMU out of
+// memory). Without a writer, opening the FIFO would block: the child gives up after 10 s.
+TEST(UrdfReader, SpecialFilesAreRefusedUnread) {
+  const std::string fifo = "/tmp/lwr-urdf-fifo-" + std::to_string(::getpid());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EXIT(
+      {
+        ::alarm(10);
+        try {
+          read_urdf(fifo);
+        } catch (const DescriptionError& e) {
+          std::_Exit(std::string(e.what()) == fifo + ": not a regular file" ? 0 : 1);
+        }
+        std::_Exit(2);
+      },
+      ::testing::ExitedWithCode(0), "");
+  std::remove(fifo.c_str());
+  try {
+    read_urdf("/dev/null");
+    FAIL();
+  } catch (const DescriptionError& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/null: not a regular file");
   }
 }
 

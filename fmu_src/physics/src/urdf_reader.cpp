@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -280,6 +281,17 @@ RobotDescription parse_urdf(const std::string& xml, const std::string& source) {
 }
 
 RobotDescription read_urdf(const std::string& path) {
+  // The path is a parameter that anyone can set: a device or a FIFO (/dev/zero, a pipe) would
+  // be read forever, so only a regular file of a robot description's size is read.
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{64} << 20;
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw DescriptionError(path + ": not a regular file");
+  }
+  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, error) > kMaxBytes) {
+    throw DescriptionError(path + ": larger than 64 MiB, not a robot description");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DescriptionError(path + ": cannot open robot description file");
   std::ostringstream text;
