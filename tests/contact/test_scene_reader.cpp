@@ -1,4 +1,8 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <cstdio>
+#include <cstdlib>
 
 #include <random>
 
@@ -186,6 +190,31 @@ TEST(SceneReader, MissingFileIsNamed) {
     FAIL() << "no error";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.xml: cannot open the scene file"), std::string::npos) << e.what();
+  }
+}
+
+// The scene is a parameter anyone can set; a FIFO or a device named there was read forever.
+// Without a writer, opening the FIFO would block: the child gives up after 10 s.
+TEST(SceneReader, SpecialFilesAreRefusedUnread) {
+  const std::string fifo = "/tmp/lwr-scene-fifo-" + std::to_string(::getpid());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EXIT(
+      {
+        ::alarm(10);
+        try {
+          read_scene(fifo, 7);
+        } catch (const SceneError& e) {
+          std::_Exit(std::string(e.what()) == fifo + ": not a regular file" ? 0 : 1);
+        }
+        std::_Exit(2);
+      },
+      ::testing::ExitedWithCode(0), "");
+  std::remove(fifo.c_str());
+  try {
+    read_scene("/dev/null", 7);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/null: not a regular file");
   }
 }
 

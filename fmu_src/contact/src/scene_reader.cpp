@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -336,6 +337,17 @@ Scene parse_scene(const std::string& xml, const std::string& source, const std::
 }
 
 Scene read_scene(const std::string& path, int body_slots) {
+  // The path is a parameter that anyone can set: a device or a FIFO (/dev/zero, a pipe) would
+  // be read forever, so only a regular file of a scene's size is read.
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{64} << 20;
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw SceneError(path + ": not a regular file");
+  }
+  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, error) > kMaxBytes) {
+    throw SceneError(path + ": larger than 64 MiB, not a scene file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path + ": cannot open the scene file (" + std::strerror(errno) + ")");
   std::ostringstream text;
