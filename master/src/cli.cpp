@@ -36,9 +36,9 @@ volatile std::sig_atomic_t stop_signal = 0;
 
 extern "C" void request_stop(int signal_number) { stop_signal = signal_number; }
 
-// SIGPIPE (stderr piped into `head`, say) would kill the process before it removes its
-// temporary directories; ignored, it turns into a failed write that the run reports or, for
-// messages, survives.
+// SIGPIPE (stderr piped into `head`, say) and SIGXFSZ (a file size limit, ulimit -f, reached
+// by the result) would kill the process before it removes its temporary directories; ignored,
+// each turns into a failed write that the run reports or, for messages, survives.
 class SignalGuard {
  public:
   SignalGuard() {
@@ -52,17 +52,20 @@ class SignalGuard {
     ignore.sa_handler = SIG_IGN;
     sigemptyset(&ignore.sa_mask);
     sigaction(SIGPIPE, &ignore, &old_pipe_);
+    sigaction(SIGXFSZ, &ignore, &old_file_size_);
   }
   ~SignalGuard() {
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
     sigaction(SIGPIPE, &old_pipe_, nullptr);
+    sigaction(SIGXFSZ, &old_file_size_, nullptr);
   }
 
  private:
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
   struct sigaction old_pipe_ {};
+  struct sigaction old_file_size_ {};
 };
 
 const char* const usage_text =

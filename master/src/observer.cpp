@@ -1,5 +1,7 @@
 #include "master/observer.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 
@@ -42,9 +44,18 @@ CsvObserver::CsvObserver(const std::filesystem::path& file, std::vector<Observed
   if (file_ == nullptr) {
     throw Error("cannot write the output file '" + file.string() + "': " + std::strerror(errno));
   }
+  // Unbuffered: each row goes out in one fwrite, and nothing of it waits in a buffer after a
+  // failed write (see write()).
+  std::setvbuf(file_, nullptr, _IONBF, 0);
   std::string header = "\"time\"";
   for (const auto& v : variables_) header += "," + quote_csv(v.column);
-  write(header + "\n");
+  try {
+    write(header + "\n");
+  } catch (const Error&) {
+    std::fclose(file_);
+    file_ = nullptr;
+    throw;
+  }
 }
 
 CsvObserver::~CsvObserver() {
@@ -53,8 +64,15 @@ CsvObserver::~CsvObserver() {
 
 void CsvObserver::write(const std::string& text) {
   if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0) {
-    throw Error("cannot write the output file '" + path_.string() + "': " + std::strerror(errno));
+    const int error = errno;
+    // A full disk or a file size limit lets part of the row out: cut it off again, so that the
+    // file holds exactly the rows() complete rows the run reports (a device cannot be cut).
+    if (::ftruncate(::fileno(file_), static_cast<off_t>(complete_bytes_)) == 0) {
+      std::fseek(file_, static_cast<long>(complete_bytes_), SEEK_SET);
+    }
+    throw Error("cannot write the output file '" + path_.string() + "': " + std::strerror(error));
   }
+  complete_bytes_ += text.size();
 }
 
 void CsvObserver::record(double time) {

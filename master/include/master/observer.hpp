@@ -1,8 +1,8 @@
 #pragma once
 // The result file: one CSV row per communication point, `time` first, then one column per
 // observed variable under its quoted name ("instance.variable" in a system), numbers in %.17g
-// so that every double survives the round trip, Booleans as 0 and 1. Each row is flushed as it
-// is written, so a run that fails keeps every row up to the failure.
+// so that every double survives the round trip, Booleans as 0 and 1. Each row is written as a
+// whole or not at all, so a run that fails keeps every row up to the failure, and only those.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -42,6 +42,7 @@ class CsvObserver {
   std::FILE* file_ = nullptr;
   std::vector<ObservedVariable> variables_;
   std::size_t rows_ = 0;
+  std::size_t complete_bytes_ = 0;  ///< the header and the rows written whole
   // Variables grouped per slave and type, so that one row costs one call per group.
   struct Group {
     Slave* slave;
