@@ -279,7 +279,9 @@ TEST_F(Glue, ADiscardedStepReportsWhereItStoppedAndAllowsRollback) {
   EXPECT_EQ(instance->do_step(0.2, 0.1), fmi2Discard);
   EXPECT_TRUE(instance->logged("logStatusDiscard", "discarded at t = 0.25: event_time reached"))
       << instance->log_text();
-  EXPECT_TRUE(terminated(*instance));
+  // A retry with a shorter step is asked for, not the end of the simulation (an importer that
+  // took it as the end stopped a run that halving the step would have completed).
+  EXPECT_FALSE(terminated(*instance));
   EXPECT_EQ(last_successful_time(*instance), 0.25);
   EXPECT_DOUBLE_EQ(instance->real(vr("x")), 0.25) << "outputs are those at t_reached";
   EXPECT_DOUBLE_EQ(instance->real(vr("time")), 0.25);

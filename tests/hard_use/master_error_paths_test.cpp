@@ -1,5 +1,5 @@
 // Every way lwr-cosim can fail after it has started its work: an FMU that errs, throws or runs
-// out of memory in a step, one that ends the run early, a refused initialisation, a robot
+// out of memory in a step, or discards steps however short, a refused initialisation, a robot
 // description that is not there, an output file that cannot be written (missing folder, file
 // size limit reached mid-run), a bad input file, an .ssd with a broken component, SIGTERM.
 // After each: the exit code says it; TMPDIR (pointed at an empty folder) is empty again, so
@@ -115,13 +115,29 @@ TEST_P(FailingStep, StopsWithAnErrorAndAResultThatHoldsWhatItSays) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, FailingStep, ::testing::Values(3, 4, 5));
 
-TEST_F(MasterErrorPaths, AnFmuThatEndsTheRunEarlyLeavesAWholeResult) {
-  // mode 2: the step passing event_time is discarded there, and the FMU asks to terminate.
+TEST_F(MasterErrorPaths, ADiscardThatHalvingCannotCureStopsWithAnErrorAndAWholeResult) {
+  // mode 2: every step that passes event_time is discarded there, however short.
   run_probe({"--stop-time", "1", "--step-size", "0.1", "--start-value", "mode", "2", "--start-value", "event_time",
              "0.45"});
+  EXPECT_EQ(result_.exit_code, 1) << result_.err;
+  EXPECT_NE(result_.err.find("discarded the step from t=0.4"), std::string::npos) << result_.err;
+  const auto [rows, time] = what_stderr_says();
+  EXPECT_EQ(rows, 5u) << "t = 0 to 0.4";
+  expect_result_holds(rows, time);
+  expect_work_folder({"out.csv"});
+}
+
+// The glue answered fmi2Terminated = true to every discard, so the master took a discard
+// that a shorter step cures for the FMU ending the run: it stopped after the first step, with
+// exit code 0. Here RK4's fixed step of 1 ms is too long for joint 7's damper (rate 1.5 / 4e-4
+// = 3750 1/s needs a step below 0.67 ms): each 1 ms step is discarded and covered in halves.
+TEST_F(MasterErrorPaths, ARecoverableDiscardIsRetriedInHalvesAndTheRunCompletes) {
+  run({"run-single", LWR_FMU_FILE_LwrArm, "--stop-time", "0.1", "--step-size", "1e-3", "--output-file", "out.csv",
+       "--start-value", "solver", "4", "--start-value", "fixed_step", "1e-3", "--start-value", "damping[7]", "1.5"});
   EXPECT_EQ(result_.exit_code, 0) << result_.err;
-  EXPECT_NE(result_.err.find("ended the simulation"), std::string::npos) << result_.err;
-  expect_result_holds(6, 0.45);  // t = 0 .. 0.4, then the time it reached
+  EXPECT_NE(result_.err.find("step(s) were discarded by an FMU and retried in halves"), std::string::npos)
+      << result_.err;
+  expect_result_holds(101, 0.1);
   expect_work_folder({"out.csv"});
 }
 

@@ -965,9 +965,11 @@ fmi2Status Instance::do_step(fmi2Real t, fmi2Real h) {
                             .c_str());
         return fmi2Error;
       }
+      // A model's discard asks for a retry with a shorter step from a saved state (model.hpp),
+      // not for the end of the simulation: fmi2Terminated stays false, so that an importer
+      // does retry (one that took it as the end stopped there, with success).
       time_ = reached;
       last_successful_time_ = reached;
-      terminated_ = true;
       phase_ = kStepFailed;
       logger_.log(LogLevel::discard, "logStatusDiscard",
                   "fmi2DoStep: step from t = " + number(t) + " by h = " + number(h) +

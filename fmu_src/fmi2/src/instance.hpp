@@ -192,7 +192,7 @@ class Instance {
   std::optional<double> stop_time_;
   std::optional<double> tolerance_;
   bool experiment_set_ = false;
-  bool terminated_ = false;  ///< fmi2Terminated: set when a step was discarded
+  bool terminated_ = false;  ///< fmi2Terminated; no model asks to end the simulation (yet)
   double last_successful_time_ = 0.0;
   bool outputs_stale_ = true;
 
