@@ -21,3 +21,12 @@ if(TARGET lwr-cosim AND TARGET GlueProbe_fmu AND TARGET LwrArm_fmu)
   add_dependencies(hard_use_master_error_paths_test lwr-cosim)
   gtest_discover_tests(hard_use_master_error_paths_test TEST_PREFIX "hard_use." DISCOVERY_TIMEOUT 30)
 endif()
+
+# The long run, short: 20 s of simulated time (scripts/long_run 3600 is the hour, by hand).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND AND TARGET lwr-cosim AND TARGET LwrArm_fmu AND TARGET ContactWorld_fmu)
+  add_test(NAME hard_use.long_run_20s
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/long_run 20 --no-build
+            --build-dir ${CMAKE_BINARY_DIR} --output ${CMAKE_CURRENT_BINARY_DIR}/long_run_20s)
+  set_tests_properties(hard_use.long_run_20s PROPERTIES TIMEOUT 600)
+endif()
