@@ -1,6 +1,8 @@
 // The master's .ssd reader on any text: it refuses with a master Error naming the file, or
-// returns a structure whose every component has a name and a source resolved below the .ssd's
-// folder (or written absolute), and whose connections name components of the system.
+// returns a structure whose components have distinct names and a source resolved below the
+// .ssd's folder (or written absolute), and a known algorithm. What the connections name and
+// the experiment's times are checked later, against the loaded FMUs (System::connect) and
+// when the time grid is made (TimeGrid), both with a master Error.
 #include <set>
 #include <string>
 
@@ -32,13 +34,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(!c.source.empty(), "a component without a source was accepted");
     require(c.fmu_file.is_absolute() || c.fmu_file.string().rfind(folder.string(), 0) == 0,
             "a relative source was not resolved against the .ssd's folder");
-  }
-  for (const SsdConnection& c : s.connections) {
-    require(names.count(c.start_element) == 1 && names.count(c.end_element) == 1,
-            "a connection names a component that is not in the system");
-  }
-  if (s.default_experiment.step_size) {
-    require(*s.default_experiment.step_size > 0.0, "a step size <= 0 was accepted");
   }
   if (s.algorithm) {
     require(*s.algorithm == "gauss-seidel" || *s.algorithm == "jacobi", "an unknown algorithm was accepted");
