@@ -30,3 +30,33 @@ if(Python3_Interpreter_FOUND AND TARGET lwr-cosim AND TARGET LwrArm_fmu AND TARG
             --build-dir ${CMAKE_BINARY_DIR} --output ${CMAKE_CURRENT_BINARY_DIR}/long_run_20s)
   set_tests_properties(hard_use.long_run_20s PROPERTIES TIMEOUT 600)
 endif()
+
+# In a sanitized build (scripts/sanitize): each sanitizer reports a deliberate defect, so that a
+# run which lost its instrumentation cannot pass unnoticed. The names match the run's ctest
+# filters (ASan: everything; TSan: "Threads").
+set(lwr_sanitizers "${CMAKE_CXX_FLAGS}")
+if(lwr_sanitizers MATCHES "-fsanitize=[a-z,]*(address|thread|undefined)")
+  add_executable(sanitizer_canary sanitizer_canary.cpp)
+  target_link_libraries(sanitizer_canary PRIVATE Threads::Threads)
+  set(lwr_canaries)
+  if(lwr_sanitizers MATCHES "-fsanitize=[a-z,]*thread")
+    list(APPEND lwr_canaries "Threads.ARaceIsReported|race|ThreadSanitizer: data race")
+  endif()
+  if(lwr_sanitizers MATCHES "-fsanitize=[a-z,]*address")
+    list(APPEND lwr_canaries "AHeapOverflowIsReported|overflow|AddressSanitizer: heap-buffer-overflow"
+                             "ALeakIsReported|leak|LeakSanitizer: detected memory leaks")
+  endif()
+  if(lwr_sanitizers MATCHES "-fsanitize=[a-z,]*undefined")
+    list(APPEND lwr_canaries "AnOversizedShiftIsReported|shift|runtime error: shift exponent")
+  endif()
+  foreach(canary IN LISTS lwr_canaries)
+    string(REPLACE "|" ";" parts "${canary}")
+    list(GET parts 0 name)
+    list(GET parts 1 mode)
+    list(GET parts 2 report)
+    add_test(NAME sanitizer.${name} COMMAND sanitizer_canary ${mode})
+    # The report decides; a sanitizer that aborts would be a crash to ctest, whatever it printed.
+    set_tests_properties(sanitizer.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${report}"
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=halt_on_error=1")
+  endforeach()
+endif()
