@@ -3,16 +3,30 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 
 #include "master/error.hpp"
 
 namespace lwr::master {
 
+namespace {
+
+// The shortest text that reads back as exactly this double (std::to_chars without a precision):
+// as exact as %.17g, a fraction of its cost (snprintf was a quarter of lwr-cosim's time with a
+// 190-column result) and without %.17g's trailing noise (0.1, not 0.10000000000000001).
+void append_csv_number(std::string& text, double value) {
+  char buffer[32];  // the longest shortest form, "-2.2250738585072014e-308", has 24
+  const std::to_chars_result end = std::to_chars(buffer, buffer + sizeof buffer, value);
+  text.append(buffer, end.ptr);
+}
+
+}  // namespace
+
 std::string format_csv_number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
+  std::string text;
+  append_csv_number(text, value);
+  return text;
 }
 
 std::string quote_csv(const std::string& text) {
@@ -76,28 +90,31 @@ void CsvObserver::write(const std::string& text) {
 }
 
 void CsvObserver::record(double time) {
-  std::vector<int> integers;
-  std::vector<double> reals;
   for (const auto& g : groups_) {
     const std::size_t n = g.references.size();
     if (g.type == ValueType::real) {
-      reals.resize(n);
-      g.slave->get_real(g.references.data(), n, reals.data());
-      for (std::size_t i = 0; i < n; ++i) row_[g.columns[i]] = reals[i];
+      reals_.resize(n);
+      g.slave->get_real(g.references.data(), n, reals_.data());
+      for (std::size_t i = 0; i < n; ++i) row_[g.columns[i]] = reals_[i];
     } else {
-      integers.resize(n);
-      if (g.type == ValueType::integer) g.slave->get_integer(g.references.data(), n, integers.data());
-      else g.slave->get_boolean(g.references.data(), n, integers.data());
+      integers_.resize(n);
+      if (g.type == ValueType::integer) g.slave->get_integer(g.references.data(), n, integers_.data());
+      else g.slave->get_boolean(g.references.data(), n, integers_.data());
       for (std::size_t i = 0; i < n; ++i) {
         // fmi2Boolean may be any non-zero for true; the file says 1.
-        const int value = g.type == ValueType::boolean ? (integers[i] != 0) : integers[i];
+        const int value = g.type == ValueType::boolean ? (integers_[i] != 0) : integers_[i];
         row_[g.columns[i]] = value;
       }
     }
   }
-  std::string line = format_csv_number(time);
-  for (double value : row_) line += "," + format_csv_number(value);
-  write(line + "\n");
+  line_.clear();  // a member, so that its capacity is reused from row to row
+  append_csv_number(line_, time);
+  for (double value : row_) {
+    line_.push_back(',');
+    append_csv_number(line_, value);
+  }
+  line_.push_back('\n');
+  write(line_);
   ++rows_;
 }
 

@@ -149,7 +149,7 @@ void expect_run_single_equals_direct_stepping(CliTest& test, const std::filesyst
   ASSERT_EQ(master.at("time").size(), static_cast<std::size_t>(steps) + 1);
   for (const auto& [name, values] : direct) {
     ASSERT_TRUE(master.count(name)) << name;
-    // The CSV holds %.17g, which gives back every double exactly: equality, not closeness.
+    // The CSV holds the shortest exact form of every double: equality, not closeness.
     EXPECT_EQ(master.at(name), values) << name;
   }
   // The trajectory moves, so the comparison means something.

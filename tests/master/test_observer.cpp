@@ -1,10 +1,15 @@
-// The result CSV: header, quoting, %.17g round trip, Booleans as 0/1, one flushed row per call.
+// The result CSV: header, quoting, shortest exact round trip, Booleans as 0/1, one flushed row per call.
 #include "master/observer.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <sstream>
 
 #include "master/error.hpp"
@@ -23,13 +28,27 @@ std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
-TEST(CsvFormat, NumbersRoundTripThroughSeventeenDigits) {
-  for (double x : {0.1, 1.0 / 3.0, -2.5e-300, 6.02214076e23, 0.0, 1e16 + 2}) {
+TEST(CsvFormat, NumbersRoundTripExactlyInTheirShortestForm) {
+  for (double x : {0.1, 1.0 / 3.0, -2.5e-300, 6.02214076e23, 0.0, 1e16 + 2, 4.9e-324, -1.7976931348623157e308,
+                   std::nextafter(1.0, 2.0), -2.2250738585072014e-308}) {
     const std::string text = format_csv_number(x);
     EXPECT_EQ(std::strtod(text.c_str(), nullptr), x) << text;
   }
-  EXPECT_EQ(format_csv_number(0.1), "0.10000000000000001");
+  // Random bit patterns, every finite one of them.
+  std::mt19937_64 bits(5);
+  for (int i = 0; i < 100000; ++i) {
+    const std::uint64_t pattern = bits();
+    double x;
+    std::memcpy(&x, &pattern, sizeof x);
+    if (!std::isfinite(x)) continue;
+    const std::string text = format_csv_number(x);
+    ASSERT_EQ(std::strtod(text.c_str(), nullptr), x) << text;
+  }
+  EXPECT_EQ(format_csv_number(0.1), "0.1");
   EXPECT_EQ(format_csv_number(2.0), "2");
+  EXPECT_EQ(format_csv_number(-0.0), "-0");
+  EXPECT_EQ(format_csv_number(1e-7), "1e-07");
+  EXPECT_EQ(format_csv_number(std::numeric_limits<double>::infinity()), "inf");
 }
 
 TEST(CsvFormat, NamesAreQuotedWithQuotesDoubled) {
@@ -50,12 +69,12 @@ TEST(CsvObserver, WritesTimeFirstAndARowPerRecordFlushedAtOnce) {
                               {&arm, ValueType::boolean, 5, "arm.on"}});
   observer.record(0.0);
   // Flushed: the row is on disk while the observer is still open.
-  EXPECT_EQ(read_file(file), "\"time\",\"arm.q\",\"arm.mode\",\"arm.on\"\n0,0.10000000000000001,-7,1\n");
+  EXPECT_EQ(read_file(file), "\"time\",\"arm.q\",\"arm.mode\",\"arm.on\"\n0,0.1,-7,1\n");
   arm.reals[3] = 2.0;
   arm.booleans[5] = 0;
   observer.record(0.5);
   EXPECT_EQ(read_file(file),
-            "\"time\",\"arm.q\",\"arm.mode\",\"arm.on\"\n0,0.10000000000000001,-7,1\n0.5,2,-7,0\n");
+            "\"time\",\"arm.q\",\"arm.mode\",\"arm.on\"\n0,0.1,-7,1\n0.5,2,-7,0\n");
   EXPECT_EQ(observer.rows(), 2u);
 }
 

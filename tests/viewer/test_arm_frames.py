@@ -27,7 +27,7 @@ from lwr_replay.result import read_result  # noqa: E402
 from lwr_replay.robot import read_urdf  # noqa: E402
 
 URDF = os.path.join(ROOT, "resources", "kuka_lwr4plus.urdf")
-TOLERANCE = 1e-9  # [m] and [rad]: the CSV's %.17g is exact, the FMU's kinematics ~1e-15
+TOLERANCE = 1e-9  # [m] and [rad]: the CSV's numbers are exact, the FMU's kinematics ~1e-15
 
 
 def axis_rotation(axis, angle):

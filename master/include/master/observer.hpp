@@ -1,7 +1,7 @@
 #pragma once
 // The result file: one CSV row per communication point, `time` first, then one column per
-// observed variable under its quoted name ("instance.variable" in a system), numbers in %.17g
-// so that every double survives the round trip, Booleans as 0 and 1. Each row is written as a
+// observed variable under its quoted name ("instance.variable" in a system), numbers in the
+// shortest form that reads back as the same double, Booleans as 0 and 1. Each row is written as a
 // whole or not at all, so a run that fails keeps every row up to the failure, and only those.
 #include <cstdio>
 #include <filesystem>
@@ -52,6 +52,10 @@ class CsvObserver {
   };
   std::vector<Group> groups_;
   std::vector<double> row_;
+  // Reused from row to row: a row allocates nothing once the first is written.
+  std::vector<double> reals_;
+  std::vector<int> integers_;
+  std::string line_;
 };
 
 }  // namespace lwr::master
