@@ -1,5 +1,6 @@
 # The serial-link dynamics library. It knows nothing of FMI or of integrators.
 add_library(lwr_physics STATIC
+  src/description_file.cpp
   src/urdf_reader.cpp
   src/chain.cpp
   src/dynamics.cpp

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "chain_factory.hpp"
+#include "lwr/physics/description_file.hpp"
 
 namespace lwr::physics::testing {
 namespace {
@@ -142,6 +143,22 @@ TEST(UrdfReader, SpecialFilesAreRefusedUnread) {
   } catch (const DescriptionError& e) {
     EXPECT_EQ(std::string(e.what()), "/dev/null: not a regular file");
   }
+}
+
+// A regular file beyond the limit is refused before it is read (a sparse file: no disk used).
+TEST(UrdfReader, FilesBeyondTheSizeLimitAreRefusedUnread) {
+  const std::string path = "/tmp/lwr-urdf-huge-" + std::to_string(::getpid()) + ".urdf";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  ASSERT_EQ(::ftruncate(::fileno(f), static_cast<off_t>(kMaxDescriptionBytes + 1)), 0);
+  std::fclose(f);
+  try {
+    read_urdf(path);
+    ADD_FAILURE() << "no error";
+  } catch (const DescriptionError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": larger than 64 MiB, not the robot description file");
+  }
+  std::remove(path.c_str());
 }
 
 TEST(UrdfReader, MalformedXml) { expect_error("<robot name=\"r\"><link name=\"a\"></robot>", {"malformed XML"}); }

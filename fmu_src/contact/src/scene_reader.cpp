@@ -10,13 +10,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "lwr/contact/scene.hpp"
 #include "lwr/physics/chain.hpp"
+#include "lwr/physics/description_file.hpp"
 #include "lwr/physics/robot_description.hpp"
 
 namespace lwr::contact {
@@ -337,25 +338,12 @@ Scene parse_scene(const std::string& xml, const std::string& source, const std::
 }
 
 Scene read_scene(const std::string& path, int body_slots) {
-  // The path is a parameter that anyone can set: a device or a FIFO (/dev/zero, a pipe) would
-  // be read forever, so only a regular file of a scene's size is read.
-  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{64} << 20;
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-    throw SceneError(path + ": not a regular file");
-  }
-  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, error) > kMaxBytes) {
-    throw SceneError(path + ": larger than 64 MiB, not a scene file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path + ": cannot open the scene file (" + std::strerror(errno) + ")");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(path + ": cannot read the scene file");
+  std::string why;
+  const std::optional<std::string> text = lwr::physics::read_description_file(path, "the scene file", why);
+  if (!text) throw SceneError(why);
   const std::size_t slash = path.find_last_of('/');
   const std::string folder = slash == std::string::npos ? std::string(".") : path.substr(0, slash == 0 ? 1 : slash);
-  return parse_scene(text.str(), path, folder, body_slots);
+  return parse_scene(*text, path, folder, body_slots);
 }
 
 }  // namespace lwr::contact

@@ -12,11 +12,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "lwr/physics/description_file.hpp"
 #include "lwr/physics/robot_description.hpp"
 
 namespace lwr::physics {
@@ -281,23 +282,10 @@ RobotDescription parse_urdf(const std::string& xml, const std::string& source) {
 }
 
 RobotDescription read_urdf(const std::string& path) {
-  // The path is a parameter that anyone can set: a device or a FIFO (/dev/zero, a pipe) would
-  // be read forever, so only a regular file of a robot description's size is read.
-  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{64} << 20;
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-    throw DescriptionError(path + ": not a regular file");
-  }
-  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, error) > kMaxBytes) {
-    throw DescriptionError(path + ": larger than 64 MiB, not a robot description");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DescriptionError(path + ": cannot open robot description file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw DescriptionError(path + ": cannot read robot description file");
-  return parse_urdf(text.str(), path);
+  std::string why;
+  const std::optional<std::string> text = read_description_file(path, "the robot description file", why);
+  if (!text) throw DescriptionError(why);
+  return parse_urdf(*text, path);
 }
 
 }  // namespace lwr::physics
