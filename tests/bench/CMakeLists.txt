@@ -1,17 +1,38 @@
-# Benchmarks: built with the project, run by hand or by scripts/bench (not by ctest).
-find_package(benchmark REQUIRED)
-find_package(mujoco REQUIRED)
+# Benchmarks: built with the project, run by hand or by the scripts that print their tables
+# (not by ctest). The peers they time beside ours (orocos-kdl, MuJoCo) are optional: without
+# one, its columns are left out and the configuration says which package would add them.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  lwr_missing_reference("" "Google Benchmark" libbenchmark-dev "the benchmarks (tests/bench)")
+  return()
+endif()
 
-add_library(lwr_mujoco_reference STATIC mujoco_reference.cpp)
-target_include_directories(lwr_mujoco_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lwr_mujoco_reference PUBLIC lwr_physics mujoco::mujoco)
+find_package(mujoco QUIET)
+set(peers)
+if(mujoco_FOUND)
+  add_library(lwr_mujoco_reference STATIC mujoco_reference.cpp)
+  target_include_directories(lwr_mujoco_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(lwr_mujoco_reference PUBLIC lwr_physics mujoco::mujoco)
+  target_compile_definitions(lwr_mujoco_reference PUBLIC LWR_HAVE_MUJOCO=1)
+  list(APPEND peers lwr_mujoco_reference)
+else()
+  lwr_missing_reference("" "MuJoCo" "libmujoco-dev (with libgl-dev libglx-dev libopengl-dev libqhull-dev)"
+    "the MuJoCo columns of the benchmarks")
+endif()
+if(TARGET lwr_kdl_reference)
+  set(kdl lwr_kdl_reference)
+  set(kdl_definition LWR_HAVE_KDL=1)
+else()
+  lwr_missing_reference("" "orocos-kdl" liborocos-kdl-dev "the orocos-kdl columns of bench_dynamics")
+endif()
 
 add_executable(bench_dynamics bench_dynamics.cpp)
-target_link_libraries(bench_dynamics PRIVATE lwr_physics_testing lwr_mujoco_reference benchmark::benchmark)
+target_link_libraries(bench_dynamics PRIVATE lwr_physics_testing ${kdl} ${peers} benchmark::benchmark)
+target_compile_definitions(bench_dynamics PRIVATE ${kdl_definition})
 
 # The arm FMU through its C API, side by side with MuJoCo stepping the same URDF.
 if(TARGET lwr_arm_testing)
   add_executable(bench_arm_fmu bench_arm_fmu.cpp)
-  target_link_libraries(bench_arm_fmu PRIVATE lwr_arm_testing lwr_physics_testing lwr_mujoco_reference benchmark::benchmark)
+  target_link_libraries(bench_arm_fmu PRIVATE lwr_arm_testing lwr_physics_testing ${peers} benchmark::benchmark)
   lwr_target_uses_fmu(bench_arm_fmu LwrArm)
 endif()

@@ -23,7 +23,9 @@
 
 #include "arm_runner.hpp"
 #include "chain_factory.hpp"
+#if LWR_HAVE_MUJOCO
 #include "mujoco_reference.hpp"
+#endif
 
 namespace {
 
@@ -103,6 +105,7 @@ void Fmu(benchmark::State& state) {
   if (r.status == fmi2OK) errors(r, ref, c.horizon, state);
 }
 
+#if LWR_HAVE_MUJOCO
 /// MuJoCo's RK4 on motion 2 at 10 N.m, limits off; range(0): time step in us.
 void Mujoco_Rk4(benchmark::State& state) {
   const double dt = state.range(0) * 1e-6;
@@ -142,6 +145,8 @@ void Mujoco_Rk4(benchmark::State& state) {
   state.counters["err_max"] = err_max;
 }
 
+#endif
+
 void fmu_cases(benchmark::internal::Benchmark* b) {
   for (int motion : {1, 2}) {
     for (int rtol : {6, 8}) b->Args({motion, static_cast<int>(Solver::arkode_erk), rtol});
@@ -157,7 +162,9 @@ void fmu_cases(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(Fmu)->Apply(fmu_cases)->UseManualTime()->Iterations(2)->Unit(benchmark::kMillisecond);
+#if LWR_HAVE_MUJOCO
 BENCHMARK(Mujoco_Rk4)->Arg(1000)->Arg(500)->Arg(250)->Arg(100)->UseManualTime()->Iterations(2)->Unit(benchmark::kMillisecond);
+#endif
 
 }  // namespace
 

@@ -7,13 +7,17 @@
 // compares the same computation.
 #include <benchmark/benchmark.h>
 
+#include "chain_factory.hpp"
+#if LWR_HAVE_KDL
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
-#include "chain_factory.hpp"
 #include "kdl_reference.hpp"
+#endif
+#if LWR_HAVE_MUJOCO
 #include "mujoco_reference.hpp"
+#endif
 
 namespace {
 
@@ -35,12 +39,6 @@ struct Fixture {
   Workspace ws;
   State x;
 };
-
-KDL::JntArray jnt(const VectorX& v) {
-  KDL::JntArray a(static_cast<unsigned>(v.size()));
-  a.data = v;
-  return a;
-}
 
 void Ours_Rnea(benchmark::State& state) {
   Fixture f(static_cast<int>(state.range(0)));
@@ -65,6 +63,13 @@ void Ours_ForwardDynamics(benchmark::State& state) {
     aba(f.chain, f.ws, f.x.q, f.x.qd, f.x.tau, nullptr, qdd);
     benchmark::DoNotOptimize(qdd.data());
   }
+}
+
+#if LWR_HAVE_KDL
+KDL::JntArray jnt(const VectorX& v) {
+  KDL::JntArray a(static_cast<unsigned>(v.size()));
+  a.data = v;
+  return a;
 }
 
 void Kdl_Rnea(benchmark::State& state) {
@@ -111,6 +116,9 @@ void Kdl_ForwardDynamics(benchmark::State& state) {
   }
 }
 
+#endif
+
+#if LWR_HAVE_MUJOCO
 void Mujoco_Rnea(benchmark::State& state) {
   Fixture f(static_cast<int>(state.range(0)));
   lwr::bench::MujocoModel mj(urdf_for(static_cast<int>(state.range(0))));
@@ -147,16 +155,30 @@ void Mujoco_ForwardDynamics(benchmark::State& state) {
   }
 }
 
+#endif
+
 #define LWR_CHAINS ->Arg(7)->Arg(14)->Arg(28)->Arg(56)
 BENCHMARK(Ours_Rnea) LWR_CHAINS;
+#if LWR_HAVE_KDL
 BENCHMARK(Kdl_Rnea) LWR_CHAINS;
+#endif
+#if LWR_HAVE_MUJOCO
 BENCHMARK(Mujoco_Rnea) LWR_CHAINS;
+#endif
 BENCHMARK(Ours_Crba) LWR_CHAINS;
+#if LWR_HAVE_KDL
 BENCHMARK(Kdl_Crba) LWR_CHAINS;
+#endif
+#if LWR_HAVE_MUJOCO
 BENCHMARK(Mujoco_Crba) LWR_CHAINS;
+#endif
 BENCHMARK(Ours_ForwardDynamics) LWR_CHAINS;
+#if LWR_HAVE_KDL
 BENCHMARK(Kdl_ForwardDynamics) LWR_CHAINS;
+#endif
+#if LWR_HAVE_MUJOCO
 BENCHMARK(Mujoco_ForwardDynamics) LWR_CHAINS;
+#endif
 
 }  // namespace
 
