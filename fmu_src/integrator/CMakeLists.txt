@@ -30,6 +30,7 @@ add_library(lwr_integrator STATIC
   src/fixed_step_stepper.cpp
   src/integrator.cpp
   src/method.cpp
+  src/rosenbrock_stepper.cpp
   src/sundials_handles.cpp
 )
 add_library(lwr::integrator ALIAS lwr_integrator)

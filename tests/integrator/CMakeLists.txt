@@ -7,6 +7,7 @@ add_executable(test_integrator
   test_failures.cpp
   test_input_jumps.cpp
   test_method.cpp
+  test_rosenbrock.cpp
   test_snapshot.cpp
   test_stiff.cpp
 )

@@ -17,6 +17,7 @@ TEST(Method, IntegerValuesAreStable) {
   EXPECT_EQ(static_cast<int>(Method::arkode_dirk), 3);
   EXPECT_EQ(static_cast<int>(Method::rk4), 4);
   EXPECT_EQ(static_cast<int>(Method::euler), 5);
+  EXPECT_EQ(static_cast<int>(Method::ros34pw2), 6);
 }
 
 TEST(Method, NamesAndIntegersRoundTrip) {
@@ -27,14 +28,14 @@ TEST(Method, NamesAndIntegersRoundTrip) {
     EXPECT_EQ(method_from_name(name), method);
     EXPECT_EQ(method_from_int(static_cast<int>(method)), method);
   }
-  EXPECT_EQ(names.size(), 6u);
+  EXPECT_EQ(names.size(), 7u);
 }
 
 TEST(Method, UnknownNamesAndIntegersAreRefused) {
   EXPECT_FALSE(method_from_name("CVODE_BDF").has_value());
   EXPECT_FALSE(method_from_name("").has_value());
   EXPECT_FALSE(method_from_int(-1).has_value());
-  EXPECT_FALSE(method_from_int(6).has_value());
+  EXPECT_FALSE(method_from_int(7).has_value());
 }
 
 TEST(Method, OnlyTheFixedStepMethodsAreNotAdaptive) {
@@ -44,6 +45,7 @@ TEST(Method, OnlyTheFixedStepMethodsAreNotAdaptive) {
   EXPECT_TRUE(is_adaptive(Method::arkode_dirk));
   EXPECT_FALSE(is_adaptive(Method::rk4));
   EXPECT_FALSE(is_adaptive(Method::euler));
+  EXPECT_TRUE(is_adaptive(Method::ros34pw2));
 }
 
 }  // namespace

@@ -25,7 +25,56 @@ RhsAdapter::RhsAdapter(OdeSystem& system, double increment_floor)
     : system_(system),
       n_(system.size()),
       provides_jacobian_(system.provides_jacobian()),
+      provides_linear_solve_(system.provides_linear_solve()),
       increment_floor_(increment_floor) {}
+
+template <class Call>
+int RhsAdapter::guarded(const char* what, double t, Call&& call) {
+  int status = 0;
+  try {
+    status = call();
+  } catch (const std::exception& error) {
+    failure_.set("%s threw at t = %.17g s: %s", what, t, error.what());
+    failed_unrecoverably_ = true;
+    return -1;
+  } catch (...) {
+    failure_.set("%s threw at t = %.17g s", what, t);
+    failed_unrecoverably_ = true;
+    return -1;
+  }
+  if (status != 0) {
+    failure_.set("%s returned %d (%s) at t = %.17g s", what, status,
+                 status > 0 ? "recoverable" : "unrecoverable", t);
+    if (status < 0) failed_unrecoverably_ = true;
+  }
+  return status;
+}
+
+int RhsAdapter::set_jacobian_point(double t, const double* x) {
+  if (dry_run_) return 0;
+  jacobian_time_ = t;
+  return guarded("the approximate Jacobian", t, [&] {
+    return system_.set_jacobian_point(t, Eigen::Map<const Eigen::VectorXd>(x, n_));
+  });
+}
+
+int RhsAdapter::factor(double gamma_h) {
+  if (dry_run_) return 0;
+  return guarded("the factorisation of I - gamma h W", jacobian_time_, [&] { return system_.factor(gamma_h); });
+}
+
+int RhsAdapter::solve(double* b) {
+  if (dry_run_) return 0;
+  const int status =
+      guarded("the solve with I - gamma h W", jacobian_time_, [&] { return system_.solve(Eigen::Map<Eigen::VectorXd>(b, n_)); });
+  if (status != 0) return status;
+  for (int i = 0; i < n_; ++i)
+    if (!std::isfinite(b[i])) {
+      failure_.set("the solve with I - gamma h W gave y[%d] = %g at t = %.17g s", i, b[i], jacobian_time_);
+      return 1;
+    }
+  return 0;
+}
 
 int RhsAdapter::derivatives(double t, const double* x, double* xdot) {
   if (dry_run_) {
@@ -180,6 +229,7 @@ Integrator::Integrator(OdeSystem& system, const Settings& settings, double t0,
     case Method::arkode_dirk: engine_->stepper = make_dirk_stepper(engine_->rhs, settings_); break;
     case Method::rk4:
     case Method::euler: engine_->stepper = make_fixed_step_stepper(engine_->rhs, settings_); break;
+    case Method::ros34pw2: engine_->stepper = make_rosenbrock_stepper(engine_->rhs, settings_); break;
   }
 
   // ARKODE allocates its stage vectors on its first step, CVODE a copy of the Jacobian on its

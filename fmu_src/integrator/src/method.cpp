@@ -10,6 +10,7 @@ std::string_view method_name(Method method) {
     case Method::arkode_dirk: return "arkode_dirk";
     case Method::rk4: return "rk4";
     case Method::euler: return "euler";
+    case Method::ros34pw2: return "ros34pw2";
   }
   return "unknown";
 }

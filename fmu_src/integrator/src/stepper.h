@@ -43,6 +43,13 @@ class RhsAdapter {
   bool provides_jacobian() const { return provides_jacobian_; }
   int size() const { return n_; }
 
+  /// The system's own linear solves (OdeSystem::provides_linear_solve), behind the same
+  /// firewall as derivatives(): an exception is an unrecoverable failure with a message.
+  bool provides_linear_solve() const { return provides_linear_solve_; }
+  int set_jacobian_point(double t, const double* x);
+  int factor(double gamma_h);
+  int solve(double* b);
+
   long evaluations() const { return evaluations_; }
 
   /// While set, the system is not called: derivatives and Jacobians are zero and not counted.
@@ -62,14 +69,20 @@ class RhsAdapter {
  private:
   int difference_jacobian(double t, const double* x, const double* xdot, double* J, double* work);
 
+  /// Runs `call` (returning a status) with the firewall; `what` names it in a message.
+  template <class Call>
+  int guarded(const char* what, double t, Call&& call);
+
   OdeSystem& system_;
   int n_;
   bool provides_jacobian_;
+  bool provides_linear_solve_;
   double increment_floor_;
   long evaluations_ = 0;
   MessageBuffer failure_;
   bool failed_unrecoverably_ = false;
   bool dry_run_ = false;
+  double jacobian_time_ = 0.0;  ///< t of the last set_jacobian_point(), for messages
 };
 
 /// What one Stepper::advance() did.
@@ -117,6 +130,7 @@ std::unique_ptr<Stepper> make_cvode_stepper(RhsAdapter& rhs, const Settings& set
 std::unique_ptr<Stepper> make_erk_stepper(RhsAdapter& rhs, const Settings& settings);
 std::unique_ptr<Stepper> make_dirk_stepper(RhsAdapter& rhs, const Settings& settings);
 std::unique_ptr<Stepper> make_fixed_step_stepper(RhsAdapter& rhs, const Settings& settings);
+std::unique_ptr<Stepper> make_rosenbrock_stepper(RhsAdapter& rhs, const Settings& settings);
 
 }  // namespace lwr::integrator
 

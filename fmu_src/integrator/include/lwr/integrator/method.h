@@ -16,13 +16,18 @@ enum class Method : int {
   arkode_dirk = 3,  ///< ARKODE ARKStep, adaptive L-stable ESDIRK ARK4(3)6L[2]SA, dense Newton.
   rk4 = 4,          ///< Classical fixed-step Runge-Kutta, order 4.
   euler = 5,        ///< Fixed-step explicit (forward) Euler, order 1.
+  /// Adaptive linearly implicit Rosenbrock-W method ROS34PW2 (Rang and Angermann 2005), order
+  /// 3 with an embedded order 2, L-stable and stiffly accurate; four right-hand sides and four
+  /// solves with the system's approximate Jacobian per step (OdeSystem::provides_linear_solve).
+  ros34pw2 = 6,
 };
 
 /// Every method, in the order of its integer value.
 inline constexpr Method kAllMethods[] = {Method::cvode_bdf, Method::cvode_adams, Method::arkode_erk,
-                                         Method::arkode_dirk, Method::rk4, Method::euler};
+                                         Method::arkode_dirk, Method::rk4, Method::euler,
+                                         Method::ros34pw2};
 
-/// "cvode_bdf", "cvode_adams", "arkode_erk", "arkode_dirk", "rk4", "euler".
+/// "cvode_bdf", "cvode_adams", "arkode_erk", "arkode_dirk", "rk4", "euler", "ros34pw2".
 std::string_view method_name(Method method);
 
 /// The method with this name (as method_name() spells it), or nothing.

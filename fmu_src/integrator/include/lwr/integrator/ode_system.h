@@ -37,6 +37,29 @@ class OdeSystem {
                        Eigen::Ref<Eigen::MatrixXd> /*J*/) {
     return -1;
   }
+
+  // ---- The linear solves of a linearly implicit (Rosenbrock-W) method ------------------------
+  //
+  // A W-method needs, per step, solves with I - gamma_h W where W is *any* approximation of
+  // df/dx (its order does not depend on how good W is; its stability does, for the stiff part
+  // of f). A system that knows where its stiffness lives can provide these solves itself, with
+  // a structured W and no dense n x n matrix; the others get a dense W from jacobian() (or
+  // finite differences) and an LU. Same return codes as derivatives().
+
+  /// Whether the three functions below are implemented.
+  virtual bool provides_linear_solve() const { return false; }
+
+  /// Takes the approximate Jacobian W at (t, x): the start of a step. Called once per step.
+  virtual int set_jacobian_point(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& /*x*/) {
+    return -1;
+  }
+
+  /// Factors I - gamma_h W for the W of the last set_jacobian_point() [gamma_h in s]. Called
+  /// after set_jacobian_point() and whenever the step changes.
+  virtual int factor(double /*gamma_h*/) { return -1; }
+
+  /// Solves (I - gamma_h W) y = b in place (b in, y out), with the last factor().
+  virtual int solve(Eigen::Ref<Eigen::VectorXd> /*b*/) { return -1; }
 };
 
 }  // namespace lwr::integrator

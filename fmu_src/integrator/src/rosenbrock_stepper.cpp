@@ -1,0 +1,310 @@
+// ROS34PW2, an adaptive Rosenbrock-W method, written out here: SUNDIALS 6.4 has no Rosenbrock
+// methods, and what this project needs from one is exactly what a W-method offers.
+//
+// Why a W-method. The arm's stiffness is local and known in closed form: the regularised
+// Coulomb friction of a light wrist joint (0.3 N.m over 0.05 rad/s on 0.0004 kg.m^2 is a
+// decay rate of 15,000 1/s), the joint-limit walls, the contact springs and dampers. An
+// explicit method must follow those with steps of a few hundredths of a millisecond; an
+// implicit one (BDF, DIRK) pays Newton iterations with a dense finite-difference Jacobian. A
+// Rosenbrock method replaces the Newton iteration by one linear solve per stage, and a *W*-method
+// keeps its order for any matrix W in place of the Jacobian: the system may hand over only the
+// stiff part it knows (OdeSystem::set_jacobian_point / factor / solve), in its own structure
+// (the arm solves a 7 x 7 system with its mass matrix instead of a 14 x 14 LU). Where nothing is
+// stiff W may be almost zero, and the method is then an explicit Runge-Kutta method of order 3.
+//
+// The method (Rang and Angermann, BIT 45, 2005): four stages, order 3 for any W, an embedded
+// solution of order 2 for the error estimate, L-stable and stiffly accurate (the last stage is
+// the solution, so a stiff mode is damped to zero, not reflected). Coefficients from that paper
+// in the form of Hairer and Wanner (IV.7.4),
+//   (I - gamma h W) k_i = h f(x + sum_j alpha_ij k_j) + gamma h W sum_j gamma_ij k_j / gamma,
+// here rewritten with u_i = sum_j Gamma_ij k_j so that no product with W is needed:
+//   (I - gamma h W) u_i = gamma h f(x + sum_j a_ij u_j) + gamma sum_j c_ij u_j,
+//   x_new = x + sum_i m_i u_i,   error = sum_i (m_i - mhat_i) u_i,
+// with A = alpha Gamma^-1, C = diag(1/gamma) - Gamma^-1, m = b Gamma^-1 (computed below from the
+// published alpha, Gamma, b, bhat). Time enters the stages as t + c_i h; a W-method stays of
+// order 3 without the df/dt term of a Rosenbrock method (leaving it out is one more
+// approximation of the Jacobian of the autonomous form).
+//
+// Step size. The step the controller proposes after the last step of an advance is the hint
+// of the next one: it is carried across communication points (the inputs jump there, but
+// nothing else of the method is carried over, since every step starts from f(t, x) afresh).
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "stepper.h"
+
+namespace lwr::integrator {
+namespace {
+
+constexpr int kStages = 4;
+
+/// The method in the transformed form above.
+struct Tableau {
+  double gamma;
+  std::array<std::array<double, kStages>, kStages> a{};  // strictly lower
+  std::array<std::array<double, kStages>, kStages> c{};  // strictly lower
+  std::array<double, kStages> time{};                     // c_i = sum_j alpha_ij
+  std::array<double, kStages> m{};
+  std::array<double, kStages> error{};  // m - mhat
+};
+
+/// ROS34PW2 from (alpha, Gamma, b, bhat) as published.
+Tableau ros34pw2() {
+  const double g = 0.43586652150845900;
+  double alpha[kStages][kStages] = {{0, 0, 0, 0},
+                                     {0.87173304301691801, 0, 0, 0},
+                                     {0.84457060015369423, -0.11299064236484185, 0, 0},
+                                     {0, 0, 1, 0}};
+  double Gamma[kStages][kStages] = {{g, 0, 0, 0},
+                                     {-0.87173304301691801, g, 0, 0},
+                                     {-0.90338057013044082, 0.054180672388095326, g, 0},
+                                     {0.24212380706095346, -1.2232505839045147, 0.54526025533510214, g}};
+  const double b[kStages] = {0.24212380706095346, -1.2232505839045147, 1.54526025533510214, g};
+  const double bhat[kStages] = {0.37810903145819369, -0.096042292212423178, 0.5, 0.21793326075422950};
+
+  Eigen::Matrix4d alpha_m, Gamma_m;
+  for (int i = 0; i < kStages; ++i)
+    for (int j = 0; j < kStages; ++j) {
+      alpha_m(i, j) = alpha[i][j];
+      Gamma_m(i, j) = Gamma[i][j];
+    }
+  const Eigen::Matrix4d Gamma_inverse = Gamma_m.inverse();
+  const Eigen::Matrix4d A = alpha_m * Gamma_inverse;
+  const Eigen::Matrix4d C = Eigen::Matrix4d::Identity() / g - Gamma_inverse;
+  const Eigen::RowVector4d m = Eigen::Map<const Eigen::RowVector4d>(b) * Gamma_inverse;
+  const Eigen::RowVector4d mhat = Eigen::Map<const Eigen::RowVector4d>(bhat) * Gamma_inverse;
+
+  Tableau t;
+  t.gamma = g;
+  for (int i = 0; i < kStages; ++i) {
+    for (int j = 0; j < i; ++j) {
+      t.a[i][j] = A(i, j);
+      t.c[i][j] = C(i, j);
+      t.time[i] += alpha[i][j];
+    }
+    t.m[i] = m(i);
+    t.error[i] = m(i) - mhat(i);
+  }
+  return t;
+}
+
+class RosenbrockStepper final : public Stepper {
+ public:
+  RosenbrockStepper(RhsAdapter& rhs, const Settings& settings)
+      : rhs_(rhs),
+        tableau_(ros34pw2()),
+        relative_tolerance_(settings.relative_tolerance),
+        absolute_tolerance_(settings.absolute_tolerance),
+        max_step_(settings.max_step),
+        max_steps_(settings.max_steps_per_advance),
+        n_(rhs.size()) {
+    for (auto& u : u_) u.resize(n_);
+    f0_.resize(n_);
+    stage_.resize(n_);
+    x_new_.resize(n_);
+    error_.resize(n_);
+    if (!rhs.provides_linear_solve()) {
+      J_.resize(n_, n_);
+      W_.resize(n_, n_);
+      lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(n_);
+      work_.resize(n_);
+    }
+  }
+
+  StepOutcome advance(double t, double t_out, double step_hint, bool /*restart*/, double* x_data,
+                      MessageBuffer& message) override {
+    Eigen::Map<Eigen::VectorXd> x(x_data, n_);
+    StepOutcome outcome;
+    outcome.t_reached = t;
+
+    // f(t, x) is the first stage of every step from (t, x), the rejected ones included.
+    if (int status = rhs_.derivatives(t, x.data(), f0_.data())) return fail(outcome, status, message, t);
+    double h = step_hint > 0.0 ? step_hint : initial_step(t, t_out, x, message);
+    if (h <= 0.0) return fail(outcome, 1, message, t);
+    if (max_step_ > 0.0) h = std::min(h, max_step_);
+
+    bool jacobian_current = false;
+    bool rejected_here = false;  // a rejection since the last accepted step: no growth after it
+    double h_proposed = h;
+    while (t < t_out) {
+      if (outcome.steps + outcome.error_test_failures >= max_steps_) {
+        outcome.failure = Failure::too_much_work;
+        message.set("%ld steps and rejections before reaching t = %.17g s (max_steps %ld)",
+                    outcome.steps + outcome.error_test_failures, t_out, max_steps_);
+        return outcome;
+      }
+      // The last step ends exactly on t_out; one that would leave a sliver is stretched.
+      const bool last = t + 1.0001 * h >= t_out;
+      const double h_step = last ? t_out - t : h;
+      const double t_next = last ? t_out : t + h_step;
+
+      if (!jacobian_current) {
+        if (int status = set_jacobian_point(t, x)) return fail(outcome, status, message, t);
+        jacobian_current = true;
+        ++outcome.jacobian_evaluations;
+      }
+      const int status = step(t, h_step, x);
+      double norm = std::numeric_limits<double>::infinity();
+      if (status < 0) return fail(outcome, status, message, t);
+      if (status == 0) norm = error_norm(x);
+
+      if (norm <= 1.0) {
+        x = x_new_;
+        t = t_next;
+        outcome.t_reached = t;
+        ++outcome.steps;
+        jacobian_current = false;
+        // I-controller on the order-2 estimate, growth at most 5x and none right after a
+        // rejection; a step cut short at t_out keeps the proposal it was cut from.
+        const double growth = norm > 0.0 ? 0.9 * std::pow(norm, -1.0 / 3.0) : 5.0;
+        h_proposed = h_step * std::clamp(growth, 0.2, rejected_here ? 1.0 : 5.0);
+        if (last) h_proposed = std::max(h_proposed, h);
+        if (max_step_ > 0.0) h_proposed = std::min(h_proposed, max_step_);
+        h = h_proposed;
+        rejected_here = false;
+        if (t < t_out) {
+          if (int s = rhs_.derivatives(t, x.data(), f0_.data())) return fail(outcome, s, message, t);
+        }
+        continue;
+      }
+      // Rejected: the error test failed, or a stage was unusable (a recoverable failure of the
+      // system, a non-finite value), which a shorter step may cure.
+      ++outcome.error_test_failures;
+      rejected_here = true;
+      h = status == 0 && std::isfinite(norm) ? h_step * std::max(0.2, 0.9 * std::pow(norm, -1.0 / 3.0))
+                                            : 0.25 * h_step;
+      if (h < 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t))) {
+        outcome.failure = Failure::step_size_too_small;
+        message.set("the step fell to %.3g s at t = %.17g s (error test failures down to roundoff)", h, t);
+        return outcome;
+      }
+    }
+    outcome.next_step_hint = h_proposed;
+    return outcome;
+  }
+
+ private:
+  /// One step of h from (t, x) into x_new_ and error_. 0: done; > 0: a stage failed
+  /// recoverably or went non-finite; < 0: unrecoverable.
+  int step(double t, double h, const Eigen::Ref<const Eigen::VectorXd>& x) {
+    const Tableau& T = tableau_;
+    const double gamma_h = T.gamma * h;
+    if (int status = factor(gamma_h)) return status;
+    for (int i = 0; i < kStages; ++i) {
+      Eigen::VectorXd& u = u_[i];
+      if (i == 0) {
+        u = gamma_h * f0_;
+      } else {
+        stage_ = x;
+        for (int j = 0; j < i; ++j) stage_ += T.a[i][j] * u_[j];
+        if (!stage_.allFinite()) return 1;
+        if (int status = rhs_.derivatives(t + T.time[i] * h, stage_.data(), u.data())) return status;
+        u *= gamma_h;
+        for (int j = 0; j < i; ++j) u += (T.gamma * T.c[i][j]) * u_[j];
+      }
+      if (int status = solve(u)) return status;
+    }
+    x_new_ = x;
+    error_.setZero();
+    for (int i = 0; i < kStages; ++i) {
+      x_new_ += T.m[i] * u_[i];
+      error_ += T.error[i] * u_[i];
+    }
+    return x_new_.allFinite() ? 0 : 1;
+  }
+
+  /// Weighted RMS of error_, with weights from the larger of |x| and |x_new|, as SUNDIALS does.
+  double error_norm(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+    double sum = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      const double scale = absolute_tolerance_ + relative_tolerance_ * std::max(std::abs(x[i]), std::abs(x_new_[i]));
+      const double e = error_[i] / scale;
+      sum += e * e;
+    }
+    return std::sqrt(sum / n_);
+  }
+
+  /// Hairer and Wanner's starting step (II.4): a step after which an explicit Euler step's
+  /// change of f would be about the tolerance, at most 100 times 1 % of |x| / |f|. One rhs.
+  double initial_step(double t, double t_out, const Eigen::Ref<const Eigen::VectorXd>& x, MessageBuffer& message) {
+    double d0 = 0.0, d1 = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      const double scale = absolute_tolerance_ + relative_tolerance_ * std::abs(x[i]);
+      d0 += (x[i] / scale) * (x[i] / scale);
+      d1 += (f0_[i] / scale) * (f0_[i] / scale);
+    }
+    d0 = std::sqrt(d0 / n_);
+    d1 = std::sqrt(d1 / n_);
+    const double span = t_out - t;
+    double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+    h0 = std::min(h0, span);
+    stage_ = x + h0 * f0_;
+    if (int status = rhs_.derivatives(t + h0, stage_.data(), x_new_.data())) {
+      message.set("the right-hand side failed while the first step was estimated");
+      return status > 0 ? 0.01 * h0 : -1.0;
+    }
+    double d2 = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      const double scale = absolute_tolerance_ + relative_tolerance_ * std::abs(x[i]);
+      const double e = (x_new_[i] - f0_[i]) / scale;
+      d2 += e * e;
+    }
+    d2 = std::sqrt(d2 / n_) / h0;
+    const double d = std::max(d1, d2);
+    const double h1 = d <= 1e-15 ? std::max(1e-6, 1e-3 * h0) : std::pow(0.01 / d, 1.0 / 3.0);
+    return std::min({100.0 * h0, h1, span});
+  }
+
+  int set_jacobian_point(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
+    if (rhs_.provides_linear_solve()) return rhs_.set_jacobian_point(t, x.data());
+    jacobian_time_ = t;
+    return rhs_.jacobian(t, x.data(), f0_.data(), J_.data(), work_.data());
+  }
+
+  int factor(double gamma_h) {
+    if (rhs_.provides_linear_solve()) return rhs_.factor(gamma_h);
+    W_ = -gamma_h * J_;
+    W_.diagonal().array() += 1.0;
+    lu_.compute(W_);
+    return 0;
+  }
+
+  int solve(Eigen::VectorXd& b) {
+    if (rhs_.provides_linear_solve()) return rhs_.solve(b.data());
+    work_ = lu_.solve(b);
+    b = work_;
+    return b.allFinite() ? 0 : 1;
+  }
+
+  StepOutcome& fail(StepOutcome& outcome, int status, MessageBuffer& message, double t) {
+    outcome.failure = Failure::rhs_failed;
+    if (message.empty())
+      message.set("%s at t = %.17g s", status > 0 ? "the system failed repeatedly (recoverably)" : "the system failed",
+                  t);
+    return outcome;
+  }
+
+  RhsAdapter& rhs_;
+  Tableau tableau_;
+  double relative_tolerance_, absolute_tolerance_, max_step_;
+  long max_steps_;
+  int n_;
+  std::array<Eigen::VectorXd, kStages> u_;
+  Eigen::VectorXd f0_, stage_, x_new_, error_, work_;
+  // Without the system's own solves: a dense W = df/dx and an LU of I - gamma h W.
+  Eigen::MatrixXd J_, W_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  double jacobian_time_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Stepper> make_rosenbrock_stepper(RhsAdapter& rhs, const Settings& settings) {
+  return std::make_unique<RosenbrockStepper>(rhs, settings);
+}
+
+}  // namespace lwr::integrator
