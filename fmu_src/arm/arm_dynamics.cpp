@@ -11,7 +11,65 @@ ArmDynamics::ArmDynamics(physics::SerialChain chain)
       ws_(chain_),
       tau_total_(chain_.dof()),
       qdd_(chain_.dof()),
-      xdot_(2 * chain_.dof()) {}
+      xdot_(2 * chain_.dof()),
+      M_(chain_.dof(), chain_.dof()),
+      D_(physics::MatrixX::Zero(chain_.dof(), chain_.dof())),
+      K_(physics::MatrixX::Zero(chain_.dof(), chain_.dof())),
+      A_(chain_.dof(), chain_.dof()),
+      llt_(chain_.dof()),
+      rhs_qd_(chain_.dof()) {}
+
+int ArmDynamics::set_jacobian_point(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  const int n = chain_.dof();
+  physics::crba(chain_, ws_, x.head(n), M_);
+  has_stiffness_ = false;
+  for (int j = 0; j < n; ++j) {
+    const physics::Joint& joint = chain_.joints[j];
+    const double q = x[j], qd = x[n + j];
+    // The wall's damper acts only while the joint moves into the wall, but at rest in a wall
+    // qd changes sign from stage to stage: W keeps the damper on beyond the limit either way
+    // (a W-method needs only an approximation, and the stiff mode is then always in it).
+    const bool in_wall = joint.limit.engaged(q);
+    D_(j, j) = joint.friction.damping(qd) + (in_wall ? joint.limit.damping : 0.0);
+    K_(j, j) = in_wall ? joint.limit.stiffness : 0.0;
+    has_stiffness_ = has_stiffness_ || in_wall;
+  }
+  return 0;
+}
+
+double ArmDynamics::stiff_rate(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  const int n = chain_.dof();
+  double fastest = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const physics::Joint& joint = chain_.joints[j];
+    const double q = x[j], qd = x[n + j];
+    const bool in_wall = joint.limit.engaged(q);
+    const double damping = joint.friction.damping(qd) + (in_wall ? joint.limit.damping : 0.0);
+    const double inverse_inertia = ws_.D_inverse[j];  // 1 / D_j at x
+    double rate = damping * inverse_inertia;
+    if (in_wall) rate = std::max(rate, std::sqrt(joint.limit.stiffness * inverse_inertia));
+    fastest = std::max(fastest, rate);
+  }
+  return fastest;
+}
+
+int ArmDynamics::factor(double gamma_h) {
+  gamma_h_ = gamma_h;
+  A_ = M_ + gamma_h * D_;
+  if (has_stiffness_) A_ += (gamma_h * gamma_h) * K_;
+  llt_.compute(A_);
+  return llt_.info() == Eigen::Success ? 0 : 1;
+}
+
+int ArmDynamics::solve(Eigen::Ref<Eigen::VectorXd> b) {
+  const int n = chain_.dof();
+  rhs_qd_.noalias() = M_ * b.tail(n);
+  if (has_stiffness_) rhs_qd_.noalias() -= gamma_h_ * (K_ * b.head(n));
+  llt_.solveInPlace(rhs_qd_);
+  b.tail(n) = rhs_qd_;
+  b.head(n) += gamma_h_ * rhs_qd_;
+  return 0;
+}
 
 int ArmDynamics::derivatives(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& x,
                              Eigen::Ref<Eigen::VectorXd> xdot) {

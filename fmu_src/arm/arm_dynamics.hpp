@@ -9,6 +9,8 @@
 
 #include <vector>
 
+#include <Eigen/Cholesky>
+
 #include "lwr/integrator/ode_system.h"
 #include "lwr/physics/dynamics.hpp"
 
@@ -31,6 +33,24 @@ class ArmDynamics final : public integrator::OdeSystem {
 
   int size() const override { return 2 * chain_.dof(); }
   int derivatives(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) override;
+
+  /// The linear solves of the Rosenbrock-W method (integrator::Method::ros34pw2). The arm's
+  /// stiffness is in its joint effects, so W holds only those: with the mass matrix M at the
+  /// step's start, the joints' damping D (viscous, the slope of the regularised Coulomb term,
+  /// the walls' dampers) and stiffness K (the walls' springs),
+  ///   W = [0, I; -M^-1 K, -M^-1 D]   for x = (q, qd),
+  /// and (I - gamma_h W) y = b reduces to one 7 x 7 solve with the symmetric positive definite
+  ///   (M + gamma_h D + gamma_h^2 K) y_qd = M b_qd - gamma_h K b_q,   y_q = b_q + gamma_h y_qd.
+  /// The rigid-body terms (gravity, Coriolis, the configuration dependence of M) stay
+  /// explicit: they are slow.
+  bool provides_linear_solve() const override { return true; }
+  int set_jacobian_point(double t, const Eigen::Ref<const Eigen::VectorXd>& x) override;
+  int factor(double gamma_h) override;
+  int solve(Eigen::Ref<Eigen::VectorXd> b) override;
+  /// The fastest rate of the joint effects [1/s], each joint on its articulated inertia D_j
+  /// (from the derivatives() just evaluated at x): the friction's and walls' damping over D_j,
+  /// or sqrt(wall stiffness / D_j). What ck45_ros34pw2 compares its explicit step with.
+  double stiff_rate(double t, const Eigen::Ref<const Eigen::VectorXd>& x) override;
 
   physics::SerialChain& chain() { return chain_; }
   const physics::SerialChain& chain() const { return chain_; }
@@ -57,6 +77,13 @@ class ArmDynamics final : public integrator::OdeSystem {
   physics::VectorX tau_total_;
   physics::VectorX qdd_;
   Eigen::VectorXd xdot_;  ///< scratch of fastest_joint_rate()
+
+  // The approximate Jacobian at the step's start and its factorisation.
+  physics::MatrixX M_, D_, K_, A_;
+  bool has_stiffness_ = false;  ///< K != 0 (a joint in its wall)
+  double gamma_h_ = 0.0;
+  Eigen::LLT<physics::MatrixX> llt_;
+  physics::VectorX rhs_qd_;
 };
 
 }  // namespace lwr::arm

@@ -511,6 +511,12 @@ fmu::ModelInfo model_info() {
       case Method::arkode_dirk: text = "ARKODE adaptive diagonally implicit Runge-Kutta, dense Newton"; break;
       case Method::rk4: text = "classical Runge-Kutta 4, fixed step (as in the 2017 report)"; break;
       case Method::euler: text = "explicit Euler, fixed step (as in the 2017 report)"; break;
+      case Method::ros34pw2:
+        text = "adaptive Rosenbrock-W ROS34PW2, order 3, linearly implicit in the joint friction, walls and contacts";
+        break;
+      case Method::ck45_ros34pw2:
+        text = "adaptive Cash-Karp 4(5), switching to ROS34PW2 where joint friction, walls or contacts are stiff";
+        break;
     }
     solver.items.push_back({std::string(integrator::method_name(m)), static_cast<std::int32_t>(m), text});
   }

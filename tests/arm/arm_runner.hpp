@@ -31,7 +31,7 @@ JointVector motion1(double t);
 TorqueProfile motion2(double amplitude = 100.0);
 
 /// Solver choices (the FMU's Solver enumeration).
-enum class Solver { cvode_bdf = 0, cvode_adams = 1, arkode_erk = 2, arkode_dirk = 3, rk4 = 4, euler = 5 };
+enum class Solver { cvode_bdf = 0, cvode_adams = 1, arkode_erk = 2, arkode_dirk = 3, rk4 = 4, euler = 5, ros34pw2 = 6, ck45_ros34pw2 = 7 };
 
 struct RunSettings {
   std::optional<Solver> solver;  ///< unset: the FMU's default

@@ -19,6 +19,7 @@
 
 #include <time.h>
 
+#include <cstdlib>
 #include <map>
 
 #include "arm_runner.hpp"
@@ -88,7 +89,9 @@ void Fmu(benchmark::State& state) {
   const bool fixed = s.solver == Solver::rk4 || s.solver == Solver::euler;
   if (fixed) s.fixed_step = state.range(2) * 1e-6;
   else s.relative_tolerance = std::pow(10.0, -static_cast<double>(state.range(2)));
-  const Trajectory& ref = reference(static_cast<int>(state.range(0)));
+  // LWR_BENCH_NO_REFERENCE=1: the FMU's run alone, for a profiler (no errors are reported).
+  const bool with_reference = std::getenv("LWR_BENCH_NO_REFERENCE") == nullptr;
+  const Trajectory* ref = with_reference ? &reference(static_cast<int>(state.range(0))) : nullptr;
   Trajectory r;
   double seconds = 0.0;
   for (auto _ : state) {
@@ -102,7 +105,7 @@ void Fmu(benchmark::State& state) {
   state.counters["us_per_step"] = 1e6 * seconds / steps;
   state.counters["rtf"] = r.t_end / seconds;
   state.counters["rhs_per_step"] = r.rhs_evaluations / steps;
-  if (r.status == fmi2OK) errors(r, ref, c.horizon, state);
+  if (r.status == fmi2OK && ref) errors(r, *ref, c.horizon, state);
 }
 
 #if LWR_HAVE_MUJOCO
@@ -149,6 +152,8 @@ void Mujoco_Rk4(benchmark::State& state) {
 
 void fmu_cases(benchmark::internal::Benchmark* b) {
   for (int motion : {1, 2}) {
+    for (int rtol : {6, 7, 8}) b->Args({motion, static_cast<int>(Solver::ck45_ros34pw2), rtol});
+    for (int rtol : {6, 8}) b->Args({motion, static_cast<int>(Solver::ros34pw2), rtol});
     for (int rtol : {6, 8}) b->Args({motion, static_cast<int>(Solver::arkode_erk), rtol});
     for (int rtol : {6, 8}) b->Args({motion, static_cast<int>(Solver::cvode_bdf), rtol});
     b->Args({motion, static_cast<int>(Solver::cvode_adams), 8});
@@ -156,6 +161,8 @@ void fmu_cases(benchmark::internal::Benchmark* b) {
     for (int h : {1000, 100}) b->Args({motion, static_cast<int>(Solver::rk4), h});
     b->Args({motion, static_cast<int>(Solver::euler), 10});
   }
+  for (int rtol : {6, 7, 8}) b->Args({3, static_cast<int>(Solver::ck45_ros34pw2), rtol});
+  for (int rtol : {6, 8}) b->Args({3, static_cast<int>(Solver::ros34pw2), rtol});
   for (int rtol : {6, 8}) b->Args({3, static_cast<int>(Solver::arkode_erk), rtol});
   b->Args({3, static_cast<int>(Solver::rk4), 1000});
   b->ArgNames({"case", "solver", "tol_or_step"});

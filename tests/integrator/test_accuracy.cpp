@@ -92,7 +92,7 @@ TEST_P(AdaptiveAccuracy, ErrorFollowsTheTolerance) {
 INSTANTIATE_TEST_SUITE_P(Methods, AdaptiveAccuracy,
                          ::testing::Values(Method::cvode_bdf, Method::cvode_adams,
                                            Method::arkode_erk, Method::arkode_dirk,
-                                           Method::ros34pw2),
+                                           Method::ros34pw2, Method::ck45_ros34pw2),
                          testing::method_test_name);
 
 class EveryMethod : public ::testing::TestWithParam<Method> {};

@@ -18,6 +18,7 @@ TEST(Method, IntegerValuesAreStable) {
   EXPECT_EQ(static_cast<int>(Method::rk4), 4);
   EXPECT_EQ(static_cast<int>(Method::euler), 5);
   EXPECT_EQ(static_cast<int>(Method::ros34pw2), 6);
+  EXPECT_EQ(static_cast<int>(Method::ck45_ros34pw2), 7);
 }
 
 TEST(Method, NamesAndIntegersRoundTrip) {
@@ -28,14 +29,14 @@ TEST(Method, NamesAndIntegersRoundTrip) {
     EXPECT_EQ(method_from_name(name), method);
     EXPECT_EQ(method_from_int(static_cast<int>(method)), method);
   }
-  EXPECT_EQ(names.size(), 7u);
+  EXPECT_EQ(names.size(), 8u);
 }
 
 TEST(Method, UnknownNamesAndIntegersAreRefused) {
   EXPECT_FALSE(method_from_name("CVODE_BDF").has_value());
   EXPECT_FALSE(method_from_name("").has_value());
   EXPECT_FALSE(method_from_int(-1).has_value());
-  EXPECT_FALSE(method_from_int(7).has_value());
+  EXPECT_FALSE(method_from_int(8).has_value());
 }
 
 TEST(Method, OnlyTheFixedStepMethodsAreNotAdaptive) {
@@ -46,6 +47,7 @@ TEST(Method, OnlyTheFixedStepMethodsAreNotAdaptive) {
   EXPECT_FALSE(is_adaptive(Method::rk4));
   EXPECT_FALSE(is_adaptive(Method::euler));
   EXPECT_TRUE(is_adaptive(Method::ros34pw2));
+  EXPECT_TRUE(is_adaptive(Method::ck45_ros34pw2));
 }
 
 }  // namespace

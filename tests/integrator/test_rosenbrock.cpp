@@ -23,7 +23,22 @@ using testing::settings_for;
 class PendulumsWithSolves : public PendulumChain {
  public:
   explicit PendulumsWithSolves(double scale, double wall_stiffness = 0.0, double wall_damping = 0.0)
-      : PendulumChain(wall_stiffness, wall_damping), scale_(scale), J_(size(), size()), lu_(size()) {}
+      : PendulumChain(wall_stiffness, wall_damping),
+        scale_(scale),
+        wall_stiffness_(wall_stiffness),
+        wall_damping_(wall_damping),
+        J_(size(), size()),
+        lu_(size()) {}
+  /// The walls' rate where a pendulum is in one (their damping fades in over 1 mrad).
+  double stiff_rate(double, const Eigen::Ref<const Eigen::VectorXd>& x) override {
+    double rate = 0.0;
+    for (int i = 0; i < kPendulums; ++i) {
+      const double penetration = std::max(0.0, std::abs(x[i]) - 0.5);
+      if (penetration > 0.0)
+        rate = std::max({rate, std::sqrt(wall_stiffness_), std::min(1.0, penetration / 1e-3) * wall_damping_});
+    }
+    return rate;
+  }
   bool provides_linear_solve() const override { return true; }
   int set_jacobian_point(double t, const Eigen::Ref<const Eigen::VectorXd>& x) override {
     ++jacobian_points;
@@ -51,7 +66,7 @@ class PendulumsWithSolves : public PendulumChain {
   long jacobian_points = 0;
 
  private:
-  double scale_;
+  double scale_, wall_stiffness_, wall_damping_;
   Eigen::MatrixXd J_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
@@ -87,6 +102,13 @@ Settings steps_of(double h) {
   settings.relative_tolerance = 0.5;
   settings.absolute_tolerance = 1e6;
   settings.max_step = h;
+  return settings;
+}
+
+/// The same with the switching method.
+Settings switching_steps_of(double h) {
+  Settings settings = steps_of(h);
+  settings.method = Method::ck45_ros34pw2;
   return settings;
 }
 
@@ -173,6 +195,103 @@ TEST(Rosenbrock, CarriesTheStepAcrossCommunicationPoints) {
   }
   EXPECT_EQ(integrator.statistics().steps - steps_before, 100);
   EXPECT_GE(integrator.step_hint(), 1e-3);
+}
+
+}  // namespace
+}  // namespace lwr::integrator
+
+namespace lwr::integrator {
+namespace {
+
+// Where nothing is stiff the switching method is Cash-Karp's: order 5 (the 5th-order solution
+// is propagated), and never an implicit step.
+TEST(Switching, IsTheExplicitMethodOfOrderFiveWhereNothingIsStiff) {
+  const Eigen::VectorXd exact = reference();
+  double errors[2];
+  int i = 0;
+  for (double h : {0.02, 0.01}) {
+    PendulumsWithSolves system(1.0);
+    Integrator integrator(system, switching_steps_of(h), 0.0, start());
+    for (long k = 1; k <= 10; ++k) {
+      set_torques(system, k);
+      ASSERT_TRUE(integrator.advance(0.1 * static_cast<double>(k)).ok());
+    }
+    errors[i++] = (integrator.state() - exact).cwiseAbs().maxCoeff();
+    EXPECT_EQ(integrator.statistics().stiff_steps, 0);
+    EXPECT_EQ(system.jacobian_points, 0);
+  }
+  EXPECT_NEAR(std::log2(errors[0] / errors[1]), 5.0, 0.4) << errors[0] << " " << errors[1];
+}
+
+struct WallRun {
+  Eigen::VectorXd x;
+  Statistics statistics;
+  long resting_steps = 0;
+};
+
+/// The chain pushed into stiff walls (as in StiffnessInWLetsTheStepsGrow) with `system`.
+WallRun into_the_walls(PendulumChain& system, Method method) {
+  Integrator integrator(system, settings_for(method, 1e-6), 0.0, start());
+  system.u.fill(200.0);
+  WallRun run;
+  for (long k = 1; k <= 300; ++k) {
+    const AdvanceResult result = integrator.advance(1e-3 * static_cast<double>(k));
+    if (!result.ok()) {
+      ADD_FAILURE() << result.message;
+      break;
+    }
+    if (k > 150) run.resting_steps += result.steps;
+  }
+  run.x = integrator.state();
+  run.statistics = integrator.statistics();
+  return run;
+}
+
+// On the way to the walls the steps are explicit; resting in them, implicit and as long as
+// the advances, as the Rosenbrock method alone takes them; the answers agree.
+TEST(Switching, GoesImplicitWhereTheStiffPartHoldsTheExplicitStepDown) {
+  PendulumsWithSolves a(1.0, 1e8, 1e6), b(1.0, 1e8, 1e6);
+  const WallRun switching = into_the_walls(a, Method::ck45_ros34pw2);
+  const WallRun rosenbrock = into_the_walls(b, Method::ros34pw2);
+  EXPECT_EQ(switching.resting_steps, 150);
+  EXPECT_GT(switching.statistics.stiff_steps, 150);
+  EXPECT_LT(switching.statistics.stiff_steps, switching.statistics.steps);  // the free part explicit
+  EXPECT_LT((switching.x - rosenbrock.x).cwiseAbs().maxCoeff(), 5e-5);
+}
+
+// A system that gives no rate: the explicit stages' estimate finds the stiffness, and the
+// dense fallback of W solves it.
+TEST(Switching, FindsTheStiffnessFromTheStagesWhenTheSystemGivesNoRate) {
+  PendulumChain plain(1e8, 1e6);
+  PendulumsWithSolves with_rate(1.0, 1e8, 1e6);
+  const WallRun estimated = into_the_walls(plain, Method::ck45_ros34pw2);
+  const WallRun given = into_the_walls(with_rate, Method::ck45_ros34pw2);
+  EXPECT_GT(estimated.statistics.stiff_steps, 100);
+  // Resting: at most a few explicit retries every 20 implicit steps.
+  EXPECT_LT(estimated.resting_steps, 2 * 150);
+  EXPECT_LT((estimated.x - given.x).cwiseAbs().maxCoeff(), 5e-5);
+}
+
+// The phase is part of the state: a snapshot taken in the implicit phase continues exactly.
+TEST(Switching, ASnapshotInTheImplicitPhaseContinuesBitForBit) {
+  PendulumsWithSolves system(1.0, 1e8, 1e6);
+  Integrator original(system, settings_for(Method::ck45_ros34pw2, 1e-6), 0.0, start());
+  system.u.fill(200.0);
+  for (long k = 1; k <= 200; ++k) ASSERT_TRUE(original.advance(1e-3 * static_cast<double>(k)).ok());
+  const Snapshot snapshot = original.save();
+  ASSERT_EQ(snapshot.phase, 1);
+  PendulumsWithSolves copy_system(1.0, 1e8, 1e6);
+  copy_system.u.fill(200.0);
+  Integrator copy(copy_system, settings_for(Method::ck45_ros34pw2, 1e-6), 0.0, start());
+  ASSERT_EQ(copy.restore(snapshot), "");
+  for (long k = 201; k <= 260; ++k) {
+    ASSERT_TRUE(original.advance(1e-3 * static_cast<double>(k)).ok());
+    ASSERT_TRUE(copy.advance(1e-3 * static_cast<double>(k)).ok());
+    ASSERT_EQ(original.state(), copy.state()) << k;
+  }
+  Snapshot wrong = snapshot;
+  wrong.phase = 2;
+  EXPECT_NE(copy.restore(wrong), "");
 }
 
 }  // namespace

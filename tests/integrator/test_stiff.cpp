@@ -42,7 +42,7 @@ StiffRun run_stiff(const Settings& settings, bool with_jacobian) {
 }
 
 TEST(StiffProblem, ImplicitMethodsSolveItInFewSteps) {
-  for (Method method : {Method::cvode_bdf, Method::arkode_dirk, Method::ros34pw2}) {
+  for (Method method : {Method::cvode_bdf, Method::arkode_dirk, Method::ros34pw2, Method::ck45_ros34pw2}) {
     const StiffRun run = run_stiff(settings_for(method, kTolerance), false);
     ASSERT_TRUE(run.last.ok()) << run.last.message;
     // The fast mode is gone after microseconds; what is left is smooth.

@@ -63,6 +63,16 @@ int RhsAdapter::factor(double gamma_h) {
   return guarded("the factorisation of I - gamma h W", jacobian_time_, [&] { return system_.factor(gamma_h); });
 }
 
+double RhsAdapter::stiff_rate(double t, const double* x) {
+  if (dry_run_) return -1.0;
+  try {
+    const double rate = system_.stiff_rate(t, Eigen::Map<const Eigen::VectorXd>(x, n_));
+    return std::isfinite(rate) ? rate : -1.0;
+  } catch (...) {
+    return -1.0;  // an estimate the switching can do without
+  }
+}
+
 int RhsAdapter::solve(double* b) {
   if (dry_run_) return 0;
   const int status =
@@ -229,7 +239,8 @@ Integrator::Integrator(OdeSystem& system, const Settings& settings, double t0,
     case Method::arkode_dirk: engine_->stepper = make_dirk_stepper(engine_->rhs, settings_); break;
     case Method::rk4:
     case Method::euler: engine_->stepper = make_fixed_step_stepper(engine_->rhs, settings_); break;
-    case Method::ros34pw2: engine_->stepper = make_rosenbrock_stepper(engine_->rhs, settings_); break;
+    case Method::ros34pw2: engine_->stepper = make_rosenbrock_stepper(engine_->rhs, settings_, false); break;
+    case Method::ck45_ros34pw2: engine_->stepper = make_rosenbrock_stepper(engine_->rhs, settings_, true); break;
   }
 
   // ARKODE allocates its stage vectors on its first step, CVODE a copy of the Jacobian on its
@@ -305,6 +316,7 @@ AdvanceResult Integrator::advance(double t_out) {
   statistics_.error_test_failures += outcome.error_test_failures;
   statistics_.convergence_failures += outcome.convergence_failures;
   statistics_.solver_warnings += outcome.warnings;
+  statistics_.stiff_steps += outcome.stiff_steps;
 
   if (outcome.failure == Failure::none) {
     t_ = t_out;  // the solvers return tstop itself, not a value rounded near it
@@ -332,6 +344,7 @@ void Integrator::set_state(double t, const Eigen::Ref<const Eigen::VectorXd>& x)
   t_ = t;
   x_ = x;
   step_hint_ = 0.0;
+  engine_->stepper->set_phase(0);
   restart_pending_ = true;
 }
 
@@ -346,6 +359,7 @@ void Integrator::save(Snapshot& snapshot) const {
   snapshot.step_hint = step_hint_;
   snapshot.x.assign(x_.data(), x_.data() + x_.size());
   snapshot.statistics = statistics_;
+  snapshot.phase = engine_->stepper->phase();
   restart_pending_ = true;
 }
 
@@ -357,10 +371,14 @@ std::string Integrator::restore(const Snapshot& snapshot) {
     return "snapshot refused: " + problem;
   if (!(snapshot.step_hint >= 0.0 && std::isfinite(snapshot.step_hint)))
     return "snapshot refused: the step hint is negative or not finite";
+  if (snapshot.phase != 0 && !(snapshot.phase == 1 && settings_.method == Method::ck45_ros34pw2))
+    return "snapshot refused: phase " + std::to_string(snapshot.phase) + " is not one of " +
+           std::string(method_name(settings_.method));
   t_ = snapshot.t;
   x_ = x;
   step_hint_ = snapshot.step_hint;
   statistics_ = snapshot.statistics;
+  engine_->stepper->set_phase(snapshot.phase);
   restart_pending_ = true;
   return {};
 }
@@ -370,10 +388,10 @@ std::string Integrator::statistics_line() const {
   char text[256];
   std::snprintf(text, sizeof text,
                 "%s: %ld advances (%ld failed, %ld restarts), %ld steps, %ld rhs, %ld jac, "
-                "%ld etf, %ld ncf, %ld warnings",
+                "%ld etf, %ld ncf, %ld warnings, %ld stiff steps",
                 std::string(method_name(settings_.method)).c_str(), s.advances, s.failed_advances,
                 s.restarts, s.steps, s.rhs_evaluations, s.jacobian_evaluations, s.error_test_failures,
-                s.convergence_failures, s.solver_warnings);
+                s.convergence_failures, s.solver_warnings, s.stiff_steps);
   return text;
 }
 

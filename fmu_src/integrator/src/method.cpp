@@ -11,6 +11,7 @@ std::string_view method_name(Method method) {
     case Method::rk4: return "rk4";
     case Method::euler: return "euler";
     case Method::ros34pw2: return "ros34pw2";
+    case Method::ck45_ros34pw2: return "ck45_ros34pw2";
   }
   return "unknown";
 }

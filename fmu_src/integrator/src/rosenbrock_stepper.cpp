@@ -25,6 +25,18 @@
 // order 3 without the df/dt term of a Rosenbrock method (leaving it out is one more
 // approximation of the Jacobian of the autonomous form).
 //
+// Switching (ck45_ros34pw2). Order 3 costs accuracy where nothing is stiff: on the arm in free
+// motion an explicit method of order 5 ends 1e-4 times closer to the reference for the same
+// cost. So the switching method takes Cash-Karp 4(5) steps (six right-hand sides, the 5th-order
+// solution propagated) while the step the accuracy allows is well inside the explicit method's
+// stability limit, and ROS34PW2 steps where it is not: before each step it compares h times the
+// system's estimate of its stiffest rate (OdeSystem::stiff_rate) with the explicit method's
+// stability bound (|h lambda| <= 3.7 on the negative real axis, 3.66 at 135 degrees), switching
+// to the implicit step above 0.8 of it and back below 0.4 of it (hysteresis, so that a step
+// near the bound does not alternate). A system without an estimate gets one from the
+// explicit stages (|f(s6) - f(s5)| / |s6 - s5|, which the stiff mode dominates exactly when it
+// limits the step), and tries explicit steps again after 20 implicit ones.
+//
 // Step size. The step the controller proposes after the last step of an advance is the hint
 // of the next one: it is carried across communication points (the inputs jump there, but
 // nothing else of the method is carried over, since every step starts from f(t, x) afresh).
@@ -92,10 +104,37 @@ Tableau ros34pw2() {
   return t;
 }
 
+/// Cash-Karp 4(5): Cash and Karp, ACM TOMS 16, 1990.
+struct ExplicitTableau {
+  static constexpr int kStages = 6;
+  double a[kStages][kStages] = {
+      {0, 0, 0, 0, 0, 0},
+      {1.0 / 5, 0, 0, 0, 0, 0},
+      {3.0 / 40, 9.0 / 40, 0, 0, 0, 0},
+      {3.0 / 10, -9.0 / 10, 6.0 / 5, 0, 0, 0},
+      {-11.0 / 54, 5.0 / 2, -70.0 / 27, 35.0 / 27, 0, 0},
+      {1631.0 / 55296, 175.0 / 512, 575.0 / 13824, 44275.0 / 110592, 253.0 / 4096, 0}};
+  double time[kStages] = {0, 1.0 / 5, 3.0 / 10, 3.0 / 5, 1, 7.0 / 8};
+  double b[kStages] = {37.0 / 378, 0, 250.0 / 621, 125.0 / 594, 0, 512.0 / 1771};  // order 5
+  double error[kStages] = {37.0 / 378 - 2825.0 / 27648, 0, 250.0 / 621 - 18575.0 / 48384,
+                           125.0 / 594 - 13525.0 / 55296, -277.0 / 14336, 512.0 / 1771 - 0.25};
+};
+
+/// Where the switching method goes implicit: |h lambda| of the explicit method's stability
+/// bound (3.7 on the real axis), and the fractions of it at which it switches.
+constexpr double kExplicitBound = 3.7;
+constexpr double kToImplicit = 0.8;
+constexpr double kToExplicit = 0.4;
+constexpr int kRetryExplicitAfter = 20;  ///< implicit steps, when the system gives no rate
+
+enum Phase : int { explicit_steps = 0, implicit_steps = 1 };
+
 class RosenbrockStepper final : public Stepper {
  public:
-  RosenbrockStepper(RhsAdapter& rhs, const Settings& settings)
+  RosenbrockStepper(RhsAdapter& rhs, const Settings& settings, bool switching)
       : rhs_(rhs),
+        switching_(switching),
+        phase_(switching ? explicit_steps : implicit_steps),
         tableau_(ros34pw2()),
         relative_tolerance_(settings.relative_tolerance),
         absolute_tolerance_(settings.absolute_tolerance),
@@ -103,8 +142,10 @@ class RosenbrockStepper final : public Stepper {
         max_steps_(settings.max_steps_per_advance),
         n_(rhs.size()) {
     for (auto& u : u_) u.resize(n_);
+    for (auto& k : k_) k.resize(n_);
     f0_.resize(n_);
     stage_.resize(n_);
+    previous_stage_.resize(n_);
     x_new_.resize(n_);
     error_.resize(n_);
     if (!rhs.provides_linear_solve()) {
@@ -115,6 +156,12 @@ class RosenbrockStepper final : public Stepper {
     }
   }
 
+  int phase() const override { return switching_ ? phase_ : 0; }
+  void set_phase(int phase) override {
+    if (switching_) phase_ = phase == implicit_steps ? implicit_steps : explicit_steps;
+    implicit_in_a_row_ = 0;
+  }
+
   StepOutcome advance(double t, double t_out, double step_hint, bool /*restart*/, double* x_data,
                       MessageBuffer& message) override {
     Eigen::Map<Eigen::VectorXd> x(x_data, n_);
@@ -123,6 +170,7 @@ class RosenbrockStepper final : public Stepper {
 
     // f(t, x) is the first stage of every step from (t, x), the rejected ones included.
     if (int status = rhs_.derivatives(t, x.data(), f0_.data())) return fail(outcome, status, message, t);
+    double rate = switching_ ? rhs_.stiff_rate(t, x.data()) : -1.0;
     double h = step_hint > 0.0 ? step_hint : initial_step(t, t_out, x, message);
     if (h <= 0.0) return fail(outcome, 1, message, t);
     if (max_step_ > 0.0) h = std::min(h, max_step_);
@@ -137,17 +185,23 @@ class RosenbrockStepper final : public Stepper {
                     outcome.steps + outcome.error_test_failures, t_out, max_steps_);
         return outcome;
       }
-      // The last step ends exactly on t_out; one that would leave a sliver is stretched.
-      const bool last = t + 1.0001 * h >= t_out;
-      const double h_step = last ? t_out - t : h;
+      // What is left to t_out is covered in equal steps no longer than h: a step cut short at
+      // t_out would leave a sliver whose small error makes the controller propose a step too
+      // long for the next advance (one rejection per communication step, measured).
+      const double remaining = t_out - t;
+      const double pieces = std::ceil(remaining / h * (1.0 - 1e-4));
+      const bool last = pieces <= 1.0;
+      const double h_step = last ? remaining : remaining / pieces;
       const double t_next = last ? t_out : t + h_step;
 
-      if (!jacobian_current) {
+      if (switching_) choose_phase(rate, h_step);
+      const bool implicit = phase_ == implicit_steps;
+      if (implicit && !jacobian_current) {
         if (int status = set_jacobian_point(t, x)) return fail(outcome, status, message, t);
         jacobian_current = true;
         ++outcome.jacobian_evaluations;
       }
-      const int status = step(t, h_step, x);
+      const int status = implicit ? step(t, h_step, x) : explicit_step(t, h_step, x);
       double norm = std::numeric_limits<double>::infinity();
       if (status < 0) return fail(outcome, status, message, t);
       if (status == 0) norm = error_norm(x);
@@ -157,17 +211,23 @@ class RosenbrockStepper final : public Stepper {
         t = t_next;
         outcome.t_reached = t;
         ++outcome.steps;
+        if (implicit) {
+          ++outcome.stiff_steps;
+          ++implicit_in_a_row_;
+        } else {
+          implicit_in_a_row_ = 0;
+        }
         jacobian_current = false;
-        // I-controller on the order-2 estimate, growth at most 5x and none right after a
-        // rejection; a step cut short at t_out keeps the proposal it was cut from.
-        const double growth = norm > 0.0 ? 0.9 * std::pow(norm, -1.0 / 3.0) : 5.0;
+        // I-controller on the embedded estimate (order 2 implicit, 4 explicit), growth at most
+        // 5x and none right after a rejection.
+        const double growth = norm > 0.0 ? 0.9 * std::pow(norm, implicit ? -1.0 / 3.0 : -1.0 / 5.0) : 5.0;
         h_proposed = h_step * std::clamp(growth, 0.2, rejected_here ? 1.0 : 5.0);
-        if (last) h_proposed = std::max(h_proposed, h);
         if (max_step_ > 0.0) h_proposed = std::min(h_proposed, max_step_);
         h = h_proposed;
         rejected_here = false;
         if (t < t_out) {
           if (int s = rhs_.derivatives(t, x.data(), f0_.data())) return fail(outcome, s, message, t);
+          if (switching_) rate = rhs_.stiff_rate(t, x.data());
         }
         continue;
       }
@@ -175,8 +235,9 @@ class RosenbrockStepper final : public Stepper {
       // system, a non-finite value), which a shorter step may cure.
       ++outcome.error_test_failures;
       rejected_here = true;
-      h = status == 0 && std::isfinite(norm) ? h_step * std::max(0.2, 0.9 * std::pow(norm, -1.0 / 3.0))
-                                            : 0.25 * h_step;
+      h = status == 0 && std::isfinite(norm)
+              ? h_step * std::max(0.2, 0.9 * std::pow(norm, implicit ? -1.0 / 3.0 : -1.0 / 5.0))
+              : 0.25 * h_step;
       if (h < 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t))) {
         outcome.failure = Failure::step_size_too_small;
         message.set("the step fell to %.3g s at t = %.17g s (error test failures down to roundoff)", h, t);
@@ -213,6 +274,46 @@ class RosenbrockStepper final : public Stepper {
     for (int i = 0; i < kStages; ++i) {
       x_new_ += T.m[i] * u_[i];
       error_ += T.error[i] * u_[i];
+    }
+    return x_new_.allFinite() ? 0 : 1;
+  }
+
+  /// Before a step of h: the phase for it, from the stiff rate of the system at the step's
+  /// start (negative: unknown, then the explicit stages' estimate).
+  void choose_phase(double rate, double h) {
+    const bool known = rate >= 0.0;
+    const double r = known ? rate : stage_rate_;
+    if (phase_ == explicit_steps) {
+      if (r * h > kToImplicit * kExplicitBound) {
+        phase_ = implicit_steps;
+        implicit_in_a_row_ = 0;
+      }
+    } else if (known ? r * h < kToExplicit * kExplicitBound : implicit_in_a_row_ >= kRetryExplicitAfter) {
+      phase_ = explicit_steps;
+    }
+  }
+
+  /// One Cash-Karp step of h from (t, x) into x_new_ and error_; 0, > 0 or < 0 as step().
+  int explicit_step(double t, double h, const Eigen::Ref<const Eigen::VectorXd>& x) {
+    const ExplicitTableau& T = explicit_;
+    k_[0] = f0_;
+    for (int i = 1; i < ExplicitTableau::kStages; ++i) {
+      stage_ = x;
+      for (int j = 0; j < i; ++j)
+        if (T.a[i][j] != 0.0) stage_ += (h * T.a[i][j]) * k_[j];
+      if (!stage_.allFinite()) return 1;
+      if (int status = rhs_.derivatives(t + T.time[i] * h, stage_.data(), k_[i].data())) return status;
+      if (i == ExplicitTableau::kStages - 2) previous_stage_ = stage_;
+    }
+    // |f(s6) - f(s5)| / |s6 - s5|: a lower bound of the largest rate, and close to it when the
+    // stiff mode limits the step (it then dominates the difference).
+    const double distance = (stage_ - previous_stage_).norm();
+    if (distance > 0.0) stage_rate_ = (k_[5] - k_[4]).norm() / distance;
+    x_new_ = x;
+    error_.setZero();
+    for (int i = 0; i < ExplicitTableau::kStages; ++i) {
+      if (T.b[i] != 0.0) x_new_ += (h * T.b[i]) * k_[i];
+      if (T.error[i] != 0.0) error_ += (h * T.error[i]) * k_[i];
     }
     return x_new_.allFinite() ? 0 : 1;
   }
@@ -289,7 +390,14 @@ class RosenbrockStepper final : public Stepper {
   }
 
   RhsAdapter& rhs_;
+  bool switching_;
+  int phase_;
+  int implicit_in_a_row_ = 0;
+  double stage_rate_ = 0.0;  ///< the explicit stages' estimate of the stiff rate [1/s]
   Tableau tableau_;
+  ExplicitTableau explicit_;
+  std::array<Eigen::VectorXd, ExplicitTableau::kStages> k_;
+  Eigen::VectorXd previous_stage_;
   double relative_tolerance_, absolute_tolerance_, max_step_;
   long max_steps_;
   int n_;
@@ -303,8 +411,8 @@ class RosenbrockStepper final : public Stepper {
 
 }  // namespace
 
-std::unique_ptr<Stepper> make_rosenbrock_stepper(RhsAdapter& rhs, const Settings& settings) {
-  return std::make_unique<RosenbrockStepper>(rhs, settings);
+std::unique_ptr<Stepper> make_rosenbrock_stepper(RhsAdapter& rhs, const Settings& settings, bool switching) {
+  return std::make_unique<RosenbrockStepper>(rhs, settings, switching);
 }
 
 }  // namespace lwr::integrator

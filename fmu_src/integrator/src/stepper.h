@@ -49,6 +49,8 @@ class RhsAdapter {
   int set_jacobian_point(double t, const double* x);
   int factor(double gamma_h);
   int solve(double* b);
+  /// OdeSystem::stiff_rate, negative when unknown or when it throws or is not finite.
+  double stiff_rate(double t, const double* x);
 
   long evaluations() const { return evaluations_; }
 
@@ -95,6 +97,7 @@ struct StepOutcome {
   long error_test_failures = 0;
   long convergence_failures = 0;
   long warnings = 0;
+  long stiff_steps = 0;
 };
 
 /// One method family. advance() integrates to exactly t_out and leaves in x the state at
@@ -107,6 +110,9 @@ class Stepper {
   virtual ~Stepper() = default;
   virtual StepOutcome advance(double t, double t_out, double step_hint, bool restart, double* x,
                               MessageBuffer& message) = 0;
+  /// The part of a switching method's state beyond (t, x, hint); see Snapshot::phase.
+  virtual int phase() const { return 0; }
+  virtual void set_phase(int /*phase*/) {}
 };
 
 /// The counters a SUNDIALS stepper reads before and after an advance.
@@ -130,7 +136,8 @@ std::unique_ptr<Stepper> make_cvode_stepper(RhsAdapter& rhs, const Settings& set
 std::unique_ptr<Stepper> make_erk_stepper(RhsAdapter& rhs, const Settings& settings);
 std::unique_ptr<Stepper> make_dirk_stepper(RhsAdapter& rhs, const Settings& settings);
 std::unique_ptr<Stepper> make_fixed_step_stepper(RhsAdapter& rhs, const Settings& settings);
-std::unique_ptr<Stepper> make_rosenbrock_stepper(RhsAdapter& rhs, const Settings& settings);
+/// ros34pw2, or with `switching` ck45_ros34pw2.
+std::unique_ptr<Stepper> make_rosenbrock_stepper(RhsAdapter& rhs, const Settings& settings, bool switching);
 
 }  // namespace lwr::integrator
 

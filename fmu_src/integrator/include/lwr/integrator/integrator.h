@@ -86,6 +86,7 @@ struct Statistics {
   long error_test_failures = 0;   ///< rejected steps (local error too large).
   long convergence_failures = 0;  ///< nonlinear-iteration failures (implicit and Adams).
   long solver_warnings = 0;       ///< SUNDIALS warnings (e.g. t + h == t), kept from stderr.
+  long stiff_steps = 0;           ///< of the steps, those ck45_ros34pw2 took with ros34pw2.
 };
 
 /// The whole state of an Integrator at a communication point, as plain data: restoring it into
@@ -96,6 +97,9 @@ struct Snapshot {
   double step_hint = 0.0;  ///< first internal step of the next advance [s]; 0: solver estimates.
   std::vector<double> x;   ///< the states.
   Statistics statistics;   ///< carried along so that logs continue across a restore.
+  /// Which step a switching method takes next (ck45_ros34pw2: 0 explicit, 1 linearly implicit;
+  /// 0 for every other method).
+  int phase = 0;
 };
 
 /// Integrates one OdeSystem between communication points.

@@ -20,14 +20,19 @@ enum class Method : int {
   /// 3 with an embedded order 2, L-stable and stiffly accurate; four right-hand sides and four
   /// solves with the system's approximate Jacobian per step (OdeSystem::provides_linear_solve).
   ros34pw2 = 6,
+  /// Cash-Karp 4(5) explicit Runge-Kutta where nothing is stiff, switching step by step to
+  /// ros34pw2 where the system's stiff part would hold the explicit step below its accuracy
+  /// (OdeSystem::stiff_rate: joint friction near rest, limit walls, contacts). The arm's default.
+  ck45_ros34pw2 = 7,
 };
 
 /// Every method, in the order of its integer value.
 inline constexpr Method kAllMethods[] = {Method::cvode_bdf, Method::cvode_adams, Method::arkode_erk,
                                          Method::arkode_dirk, Method::rk4, Method::euler,
-                                         Method::ros34pw2};
+                                         Method::ros34pw2, Method::ck45_ros34pw2};
 
-/// "cvode_bdf", "cvode_adams", "arkode_erk", "arkode_dirk", "rk4", "euler", "ros34pw2".
+/// "cvode_bdf", "cvode_adams", "arkode_erk", "arkode_dirk", "rk4", "euler", "ros34pw2",
+/// "ck45_ros34pw2".
 std::string_view method_name(Method method);
 
 /// The method with this name (as method_name() spells it), or nothing.

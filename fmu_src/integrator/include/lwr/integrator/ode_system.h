@@ -60,6 +60,13 @@ class OdeSystem {
 
   /// Solves (I - gamma_h W) y = b in place (b in, y out), with the last factor().
   virtual int solve(Eigen::Ref<Eigen::VectorXd> /*b*/) { return -1; }
+
+  /// An estimate of the largest rate [1/s] (modulus of an eigenvalue of df/dx) of the system's
+  /// stiff part at (t, x), or a negative value when the system has none to give. Called right
+  /// after derivatives(t, x), so that a system may use what that evaluation left in its
+  /// workspace. The switching method (Method::ck45_ros34pw2) uses it to choose between its
+  /// explicit and its linearly implicit step.
+  virtual double stiff_rate(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& /*x*/) { return -1.0; }
 };
 
 }  // namespace lwr::integrator

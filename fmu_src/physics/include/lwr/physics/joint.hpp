@@ -38,6 +38,13 @@ struct JointFriction {
   double torque(double qd) const {
     return -(viscous * qd + (coulomb != 0.0 ? coulomb * std::tanh(qd / velocity_scale) : 0.0));
   }
+  /// -d torque / d qd: the damping the friction acts with at qd [N.m.s/rad] or [N.s/m], >= 0
+  /// (largest at rest, where the regularised Coulomb term is steepest).
+  double damping(double qd) const {
+    if (coulomb == 0.0) return viscous;
+    const double sech = 1.0 / std::cosh(qd / velocity_scale);
+    return viscous + coulomb / velocity_scale * sech * sech;
+  }
 };
 
 /// The joint-limit collision block: beyond a limit a spring-damper wall pushes the joint back,
@@ -58,6 +65,8 @@ struct JointLimitWall {
     if (q < lower) return stiffness * (lower - q) + damping * std::max(-qd, 0.0);
     return 0.0;
   }
+  /// Whether q is beyond a limit (in a wall).
+  bool engaged(double q) const { return enabled && (q > upper || q < lower); }
   /// Energy stored in the wall's spring [J].
   double energy(double q) const {
     if (!enabled) return 0.0;
