@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table of LwrArm by its modelDescription generator; do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="LwrArm" guid="{c340a734-682a-971d-2503-15f0c5e1e86b}" description="KUKA LWR 4+ seven-axis arm: exact minimal-coordinate rigid-body dynamics of the serial-link port-based model (links and joints exchanging twists and wrenches), with joint friction and joint-limit walls, integrated by SUNDIALS (CVODE, ARKODE) or fixed-step Runge-Kutta." author="lwr-cosim" version="1.0.0" generationTool="lwr-cosim fmi2 glue" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="LwrArm" guid="{d43f3cd9-b889-d58e-57f2-20df7dcc47f0}" description="KUKA LWR 4+ seven-axis arm: exact minimal-coordinate rigid-body dynamics of the serial-link port-based model (links and joints exchanging twists and wrenches), with joint friction and joint-limit walls, integrated by SUNDIALS (CVODE, ARKODE) or fixed-step Runge-Kutta." author="lwr-cosim" version="1.0.0" generationTool="lwr-cosim fmi2 glue" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="LwrArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -84,6 +84,8 @@
         <Item name="arkode_dirk" value="3" description="ARKODE adaptive diagonally implicit Runge-Kutta, dense Newton"/>
         <Item name="rk4" value="4" description="classical Runge-Kutta 4, fixed step (as in the 2017 report)"/>
         <Item name="euler" value="5" description="explicit Euler, fixed step (as in the 2017 report)"/>
+        <Item name="ros34pw2" value="6" description="adaptive Rosenbrock-W ROS34PW2, order 3, linearly implicit in the joint friction, walls and contacts"/>
+        <Item name="ck45_ros34pw2" value="7" description="adaptive Cash-Karp 4(5), switching to ROS34PW2 where joint friction, walls or contacts are stiff"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -880,7 +882,7 @@
     </ScalarVariable>
     <!-- 196 -->
     <ScalarVariable name="solver" valueReference="1051" description="integration method inside the FMU" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Solver" start="2"/>
+      <Enumeration declaredType="Solver" start="7"/>
     </ScalarVariable>
     <!-- 197 -->
     <ScalarVariable name="relative_tolerance" valueReference="1052" description="relative tolerance of the adaptive solvers (fmi2SetupExperiment's tolerance overrides it)" causality="parameter" variability="fixed" initial="exact">

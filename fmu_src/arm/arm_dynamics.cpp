@@ -53,6 +53,17 @@ double ArmDynamics::stiff_rate(double /*t*/, const Eigen::Ref<const Eigen::Vecto
   return fastest;
 }
 
+int ArmDynamics::switching_functions(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                     Eigen::Ref<Eigen::VectorXd> g) {
+  for (int j = 0; j < chain_.dof(); ++j) {
+    const physics::JointLimitWall& wall = chain_.joints[j].limit;
+    // Without a wall nothing switches: a constant that never changes sign.
+    g[2 * j] = wall.enabled ? x[j] - wall.upper : -1.0;
+    g[2 * j + 1] = wall.enabled ? wall.lower - x[j] : -1.0;
+  }
+  return 0;
+}
+
 int ArmDynamics::factor(double gamma_h) {
   gamma_h_ = gamma_h;
   A_ = M_ + gamma_h * D_;

@@ -51,6 +51,10 @@ class ArmDynamics final : public integrator::OdeSystem {
   /// (from the derivatives() just evaluated at x): the friction's and walls' damping over D_j,
   /// or sqrt(wall stiffness / D_j). What ck45_ros34pw2 compares its explicit step with.
   double stiff_rate(double t, const Eigen::Ref<const Eigen::VectorXd>& x) override;
+  /// Two per joint, q - upper and lower - q: positive in a wall. Entering one, the wall's
+  /// damper pushes at once (d max(qd, 0) jumps from 0), so f jumps there.
+  int switching_function_count() const override { return 2 * chain_.dof(); }
+  int switching_functions(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> g) override;
 
   physics::SerialChain& chain() { return chain_; }
   const physics::SerialChain& chain() const { return chain_; }

@@ -46,6 +46,13 @@ constexpr double kDefaultWallDamping = 300.0;  // [N.m.s/rad]
 /// (tests/bench/bench_arm_fmu; 1e-6 would end 8e-6 away, too close to the 1e-5 asked).
 constexpr double kDefaultAbsoluteTolerance = 1e-7;
 
+/// Output groups (fmu::Model::compute_output_groups): the joint state costs a copy, the link
+/// frames a forward kinematics, the energies and port powers that and the joint effects. An
+/// importer that reads q and qd only pays for the copy.
+constexpr int kStateGroup = 0;
+constexpr int kLinkGroup = 1;
+constexpr int kEnergyGroup = 2;
+
 /// Every value of the variable table. Only doubles and 32-bit integers: no padding surprises
 /// in the saved bytes (checked below).
 struct Values {
@@ -76,7 +83,7 @@ struct Values {
   double relative_tolerance = 1e-6;
   double absolute_tolerance = kDefaultAbsoluteTolerance;
   double fixed_step = 1e-4;
-  std::int32_t solver = static_cast<std::int32_t>(Method::arkode_erk);
+  std::int32_t solver = static_cast<std::int32_t>(Method::ck45_ros34pw2);
   std::int32_t max_steps = 100000;
   std::int32_t limits_enabled = 1;
   std::int32_t rhs_evaluations = 0;  ///< output: right-hand side evaluations of the last step
@@ -148,43 +155,43 @@ class ArmModel final : public fmu::Model {
       const auto base = static_cast<fmu::ValueReference>(200 + 20 * (k - 1));
       const std::string of = " of link " + std::to_string(k) + "'s CoM frame";
       for (int i = 1; i <= 3; ++i)
-        t.real(link_name(k, "p", i), base + i, &v.link_p[k - 1][i - 1]).output().declared_type("Position").depends_on({})
+        t.real(link_name(k, "p", i), base + i, &v.link_p[k - 1][i - 1]).output().group(kLinkGroup).declared_type("Position").depends_on({})
             .description("position" + of + " in the world, axis " + std::to_string(i));
       for (int i = 1; i <= 4; ++i)
-        t.real(link_name(k, "quat", i), base + 3 + i, &v.link_quat[k - 1][i - 1]).output().depends_on({})
+        t.real(link_name(k, "quat", i), base + 3 + i, &v.link_quat[k - 1][i - 1]).output().group(kLinkGroup).depends_on({})
             .description("orientation" + of + " in the world, quaternion (w, x, y, z), w >= 0, element " + std::to_string(i));
       for (int i = 1; i <= 3; ++i)
-        t.real(link_name(k, "w", i), base + 7 + i, &v.link_w[k - 1][i - 1]).output().declared_type("AngularVelocity").depends_on({})
+        t.real(link_name(k, "w", i), base + 7 + i, &v.link_w[k - 1][i - 1]).output().group(kLinkGroup).declared_type("AngularVelocity").depends_on({})
             .description("angular velocity" + of + ", in that frame, axis " + std::to_string(i));
       for (int i = 1; i <= 3; ++i)
-        t.real(link_name(k, "v", i), base + 10 + i, &v.link_v[k - 1][i - 1]).output().declared_type("Velocity").depends_on({})
+        t.real(link_name(k, "v", i), base + 10 + i, &v.link_v[k - 1][i - 1]).output().group(kLinkGroup).declared_type("Velocity").depends_on({})
             .description("velocity" + of + " origin (the CoM), in that frame, axis " + std::to_string(i));
     }
-    t.real_array("flange.p", 401, v.flange_p, 3).output().declared_type("Position").depends_on({})
+    t.real_array("flange.p", 401, v.flange_p, 3).output().group(kLinkGroup).declared_type("Position").depends_on({})
         .description("flange position in the world (frame of the last moving link)");
-    t.real_array("flange.quat", 404, v.flange_quat, 4).output().depends_on({})
+    t.real_array("flange.quat", 404, v.flange_quat, 4).output().group(kLinkGroup).depends_on({})
         .description("flange orientation in the world, quaternion (w, x, y, z), w >= 0");
 
-    t.real("kinetic_energy", 501, &v.kinetic_energy).output().declared_type("Energy").depends_on({})
+    t.real("kinetic_energy", 501, &v.kinetic_energy).output().group(kEnergyGroup).declared_type("Energy").depends_on({})
         .description("kinetic energy of the links, 1/2 qd' M qd");
-    t.real("potential_energy", 502, &v.potential_energy).output().declared_type("Energy").depends_on({})
+    t.real("potential_energy", 502, &v.potential_energy).output().group(kEnergyGroup).declared_type("Energy").depends_on({})
         .description("gravitational potential energy, zero at the world origin");
-    t.real("wall_energy", 503, &v.wall_energy).output().declared_type("Energy").depends_on({})
+    t.real("wall_energy", 503, &v.wall_energy).output().group(kEnergyGroup).declared_type("Energy").depends_on({})
         .description("energy stored in the joint-limit walls' springs");
-    t.real("total_energy", 504, &v.total_energy).output().declared_type("Energy").depends_on({})
+    t.real("total_energy", 504, &v.total_energy).output().group(kEnergyGroup).declared_type("Energy").depends_on({})
         .description("kinetic + potential + wall energy");
     std::vector<std::string> tau_names, wrench_names;
     for (int j = 1; j <= kJoints; ++j) tau_names.push_back(fmu::indexed("tau", j));
     for (int k = 1; k <= kJoints; ++k)
       for (const char* part : {"t", "f"})
         for (int i = 1; i <= 3; ++i) wrench_names.push_back(link_name(k, part, i));
-    t.real("power_joint_torques", 511, &v.power_joint_torques).output().declared_type("Power").depends_on(tau_names)
+    t.real("power_joint_torques", 511, &v.power_joint_torques).output().group(kEnergyGroup).declared_type("Power").depends_on(tau_names)
         .description("power into the arm through the joint torque ports, tau . qd");
-    t.real("power_collision_wrenches", 512, &v.power_collision_wrenches).output().declared_type("Power")
+    t.real("power_collision_wrenches", 512, &v.power_collision_wrenches).output().group(kEnergyGroup).declared_type("Power")
         .depends_on(wrench_names).description("power into the arm through the collision wrench ports");
-    t.real("power_friction", 513, &v.power_friction).output().declared_type("Power").depends_on({})
+    t.real("power_friction", 513, &v.power_friction).output().group(kEnergyGroup).declared_type("Power").depends_on({})
         .description("power dissipated by joint friction (viscous and Coulomb), >= 0");
-    t.real("power_limit_walls", 514, &v.power_limit_walls).output().declared_type("Power").depends_on({})
+    t.real("power_limit_walls", 514, &v.power_limit_walls).output().group(kEnergyGroup).declared_type("Power").depends_on({})
         .description("power dissipated by the joint-limit walls' dampers, >= 0");
     t.integer("rhs_evaluations", 601, &v.rhs_evaluations).output().discrete().depends_on({})
         .description("forward-dynamics evaluations of the last communication step");
@@ -209,7 +216,7 @@ class ArmModel final : public fmu::Model {
     t.real_array("payload_com", 1042, v.payload_com, 3).parameter().fixed().declared_type("Position").start(0.0)
         .description("position of the payload in the flange frame");
     t.enumeration("solver", 1051, "Solver", &v.solver).parameter().fixed()
-        .start(static_cast<int>(Method::arkode_erk)).description("integration method inside the FMU");
+        .start(static_cast<int>(Method::ck45_ros34pw2)).description("integration method inside the FMU");
     t.real("relative_tolerance", 1052, &v.relative_tolerance).parameter().fixed().min(1e-14).max(1.0).start(1e-6)
         .description("relative tolerance of the adaptive solvers (fmi2SetupExperiment's tolerance overrides it)");
     t.real("absolute_tolerance", 1053, &v.absolute_tolerance).parameter().fixed().min(1e-16).start(kDefaultAbsoluteTolerance)
@@ -254,18 +261,18 @@ class ArmModel final : public fmu::Model {
     return std::nullopt;
   }
 
-  void compute_outputs() override {
+  void compute_output_groups(std::uint32_t groups) override {
     if (!dynamics_) return;  // before initialisation there is no robot yet: outputs keep their start
     apply_parameters();
     if (started_) {
-      write_outputs(integrator_->state());
+      write_outputs(integrator_->state(), groups);
       return;
     }
     for (int j = 0; j < kJoints; ++j) {
       start_state_[j] = values_.q[j];
       start_state_[kJoints + j] = values_.qd[j];
     }
-    write_outputs(start_state_);
+    write_outputs(start_state_, groups);
   }
 
   StepResult do_step(double t, double h) override {
@@ -431,15 +438,30 @@ class ArmModel final : public fmu::Model {
     chain.gravity = physics::Vec3(v.gravity[0], v.gravity[1], v.gravity[2]);
   }
 
-  void write_outputs(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  void write_outputs(const Eigen::Ref<const Eigen::VectorXd>& x, std::uint32_t groups) {
     Values& v = values_;
-    const EnergyFlows e = dynamics_->energy_flows(x);  // runs forward kinematics at x
-    const physics::SerialChain& chain = dynamics_->chain();
-    physics::Workspace& ws = dynamics_->workspace();
     for (int j = 0; j < kJoints; ++j) {
       v.q[j] = x[j];
       v.qd[j] = x[kJoints + j];
     }
+    const bool links = (groups & (1u << kLinkGroup)) != 0;
+    const bool energies = (groups & (1u << kEnergyGroup)) != 0;
+    if (energies) {
+      const EnergyFlows e = dynamics_->energy_flows(x);  // runs forward kinematics at x
+      v.kinetic_energy = e.kinetic;
+      v.potential_energy = e.potential;
+      v.wall_energy = e.wall;
+      v.total_energy = e.kinetic + e.potential + e.wall;
+      v.power_joint_torques = e.power_joint_torques;
+      v.power_collision_wrenches = e.power_collision;
+      v.power_friction = e.power_friction;
+      v.power_limit_walls = e.power_walls;
+    } else if (links) {
+      physics::forward_kinematics(dynamics_->chain(), dynamics_->workspace(), x.head(kJoints), x.tail(kJoints));
+    }
+    if (!links) return;
+    const physics::SerialChain& chain = dynamics_->chain();
+    physics::Workspace& ws = dynamics_->workspace();
     for (int k = 0; k < kJoints; ++k) {
       const physics::Pose X = physics::com_pose(chain, ws, k);
       const physics::Twist T = physics::com_twist(chain, ws, k);
@@ -453,14 +475,6 @@ class ArmModel final : public fmu::Model {
     const physics::Pose F = physics::flange_pose(chain, ws);
     for (int i = 0; i < 3; ++i) v.flange_p[i] = F.p[i];
     write_quaternion(F.R, v.flange_quat);
-    v.kinetic_energy = e.kinetic;
-    v.potential_energy = e.potential;
-    v.wall_energy = e.wall;
-    v.total_energy = e.kinetic + e.potential + e.wall;
-    v.power_joint_torques = e.power_joint_torques;
-    v.power_collision_wrenches = e.power_collision;
-    v.power_friction = e.power_friction;
-    v.power_limit_walls = e.power_walls;
   }
 
   fmu::Logger& logger_;  ///< the context itself is gone after construction; its logger outlives us

@@ -152,7 +152,7 @@ void Mujoco_Rk4(benchmark::State& state) {
 
 void fmu_cases(benchmark::internal::Benchmark* b) {
   for (int motion : {1, 2}) {
-    for (int rtol : {6, 7, 8}) b->Args({motion, static_cast<int>(Solver::ck45_ros34pw2), rtol});
+    for (int rtol : {5, 6, 7, 8}) b->Args({motion, static_cast<int>(Solver::ck45_ros34pw2), rtol});
     for (int rtol : {6, 8}) b->Args({motion, static_cast<int>(Solver::ros34pw2), rtol});
     for (int rtol : {6, 8}) b->Args({motion, static_cast<int>(Solver::arkode_erk), rtol});
     for (int rtol : {6, 8}) b->Args({motion, static_cast<int>(Solver::cvode_bdf), rtol});

@@ -408,23 +408,29 @@ void Instance::apply_start_values() {
         },
         v.access);
   }
-  outputs_stale_ = true;
+  mark_outputs_stale();
 }
 
 void Instance::refresh_outputs() {
   // In the Error state the model may be broken: return what is stored, for diagnosis.
-  if (outputs_stale_ && phase_ != kError) {
-    model_->compute_outputs();
-    outputs_stale_ = false;
-    // No Real leaves the FMU non-finite with fmi2OK: inputs, parameters or a state that the
-    // model's arithmetic overflows on (finite, but absurd) are an error of this call.
-    for (const Variable& v : table_.variables()) {
-      const auto* real = std::get_if<RealAccess>(&v.access);
-      if (real == nullptr) continue;
-      if (const double x = real->get(); !std::isfinite(x)) {
-        throw std::runtime_error(quoted(v) + " (vr " + std::to_string(v.vr) + ") is " + format_real(x) +
-                                 ": the model cannot compute it from these inputs, parameters and state");
-      }
+  if (phase_ == kError) return;
+  std::uint32_t needed = 0;
+  const Variable* const first = table_.variables().data();
+  for (const Variable* v : resolved_) needed |= group_bit_[static_cast<std::size_t>(v - first)];
+  needed &= stale_groups_;
+  if (needed == 0) return;
+  model_->compute_output_groups(needed);
+  stale_groups_ &= ~needed;
+  // No Real leaves the FMU non-finite with fmi2OK: a state, inputs or parameters that the
+  // model's arithmetic overflows on (finite, but absurd) are an error of this call. Inputs and
+  // parameters themselves were checked when they were set or restored.
+  for (std::size_t i : computed_reals_) {
+    if ((group_bit_[i] & needed) == 0) continue;
+    const Variable& v = table_.variables()[i];
+    if (const double x = std::get<RealAccess>(v.access).get(); !std::isfinite(x)) {
+      stale_groups_ |= group_bit_[i];
+      throw std::runtime_error(quoted(v) + " (vr " + std::to_string(v.vr) + ") is " + format_real(x) +
+                               ": the model cannot compute it from these inputs, parameters and state");
     }
   }
 }
@@ -433,6 +439,16 @@ void Instance::index_variables() {
   const std::vector<Variable>& variables = table_.variables();
   real_min_.assign(variables.size(), std::nullopt);
   real_max_.assign(variables.size(), std::nullopt);
+  group_bit_.assign(variables.size(), 0);
+  computed_reals_.clear();
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    const Variable& v = variables[i];
+    const bool stored = v.causality == Causality::input || v.causality == Causality::parameter ||
+                        v.causality == Causality::independent;
+    if (stored) continue;
+    group_bit_[i] = 1u << v.group;
+    if (v.type == VariableType::real) computed_reals_.push_back(i);
+  }
   fmi2ValueReference largest = 0;
   for (std::size_t i = 0; i < variables.size(); ++i) {
     const Variable& v = variables[i];
@@ -569,7 +585,7 @@ fmi2Status Instance::enter_initialization_mode() {
   }
   model_->enter_initialization();
   phase_ = kInitializationMode;
-  outputs_stale_ = true;
+  mark_outputs_stale();
   event("Initialization Mode at t = " + number(time_));
   return fmi2OK;
 }
@@ -578,7 +594,7 @@ fmi2Status Instance::exit_initialization_mode() {
   if (auto why = model_->check_parameters()) return reject("invalid parameters: " + *why);
   if (auto why = model_->exit_initialization()) return reject(*why);
   phase_ = kStepComplete;
-  outputs_stale_ = true;
+  mark_outputs_stale();
   event("initialized at t = " + number(time_));
   return fmi2OK;
 }
@@ -598,7 +614,7 @@ fmi2Status Instance::reset() {
   tolerance_.reset();
   experiment_set_ = false;
   terminated_ = false;
-  outputs_stale_ = true;
+  mark_outputs_stale();
   event("reset to the freshly instantiated state");
   return fmi2OK;
 }
@@ -688,7 +704,7 @@ fmi2Status Instance::set_values(const fmi2ValueReference vr[], std::size_t nvr,
     for (std::size_t i = 0; i < nvr; ++i) previous.push_back(apply.read(*resolved_[i]));
   }
   for (std::size_t i = 0; i < nvr; ++i) apply.write(*resolved_[i], value[i]);
-  outputs_stale_ = true;
+  mark_outputs_stale();
   if (tunes_parameter) {
     if (auto why = model_->check_parameters()) {
       for (std::size_t i = nvr; i-- > 0;) apply.restore(*resolved_[i], previous[i]);
@@ -884,7 +900,7 @@ fmi2Status Instance::set_fmu_state(fmi2FMUstate state) {
   auto refuse = [&](const std::string& why) {
     StateReader reader(backup.data(), backup.size());
     model_->restore_state(reader);
-    outputs_stale_ = true;
+    mark_outputs_stale();
     return reject("the model refused the state: " + why);
   };
   try {
@@ -913,7 +929,7 @@ fmi2Status Instance::set_fmu_state(fmi2FMUstate state) {
   experiment_set_ = s->experiment_set;
   terminated_ = s->terminated;
   last_successful_time_ = s->last_successful_time;
-  outputs_stale_ = true;
+  mark_outputs_stale();
   return fmi2OK;
 }
 
@@ -999,7 +1015,7 @@ fmi2Status Instance::do_step(fmi2Real t, fmi2Real h) {
   }
 
   const StepResult result = model_->do_step(t, h);
-  outputs_stale_ = true;
+  mark_outputs_stale();
   switch (result.kind()) {
     case StepResult::Kind::ok:
       time_ = t + h;

@@ -161,6 +161,7 @@ class Instance {
   fmi2Status illegal_call(unsigned legal_phases) noexcept;
 
   void apply_start_values();
+  /// Computes the stale output groups that the variables of resolved_ need.
   void refresh_outputs();
   /// Looks up every vr, checking it names a variable of a type the function handles.
   bool resolve(const fmi2ValueReference vr[], std::size_t nvr, VariableType type,
@@ -194,7 +195,13 @@ class Instance {
   bool experiment_set_ = false;
   bool terminated_ = false;  ///< fmi2Terminated; no model asks to end the simulation (yet)
   double last_successful_time_ = 0.0;
-  bool outputs_stale_ = true;
+  /// Output groups (bit g: Variable::group g) not computed since the last change.
+  std::uint32_t stale_groups_ = ~0u;
+  void mark_outputs_stale() { stale_groups_ = ~0u; }
+  /// Per variable (in table order): the group bit a read of it needs (0 for inputs and
+  /// parameters, which are stored, not computed).
+  std::vector<std::uint32_t> group_bit_;
+  std::vector<std::size_t> computed_reals_;  ///< the Real variables that are computed, in table order
 
   /// Per variable (in table order), fixed once the table is declared: the bounds fmi2SetReal
   /// checks (the variable's own or its declared type's), so that a set looks nothing up by name.

@@ -217,6 +217,11 @@ VariableBuilder& VariableBuilder::initially_depends_on(std::vector<std::string> 
   return each([&](Variable& v) { v.initial_dependencies = knowns; });
 }
 
+VariableBuilder& VariableBuilder::group(int group) {
+  if (group < 0 || group > 31) throw std::logic_error("output group " + std::to_string(group) + " is not in 0..31");
+  return each([&](Variable& v) { v.group = group; });
+}
+
 // ---- VariableTable ----
 
 namespace {

@@ -73,6 +73,29 @@ double RhsAdapter::stiff_rate(double t, const double* x) {
   }
 }
 
+int RhsAdapter::switching_function_count() const {
+  try {
+    return std::max(0, system_.switching_function_count());
+  } catch (...) {
+    return 0;
+  }
+}
+
+int RhsAdapter::switching_functions(double t, const double* x, double* g) {
+  if (dry_run_) return 0;
+  const int count = switching_function_count();
+  const int status = guarded("the switching functions", t, [&] {
+    return system_.switching_functions(t, Eigen::Map<const Eigen::VectorXd>(x, n_), Eigen::Map<Eigen::VectorXd>(g, count));
+  });
+  if (status != 0) return status;
+  for (int i = 0; i < count; ++i)
+    if (!std::isfinite(g[i])) {
+      failure_.set("the switching function %d is %g at t = %.17g s", i, g[i], t);
+      return 1;
+    }
+  return 0;
+}
+
 int RhsAdapter::solve(double* b) {
   if (dry_run_) return 0;
   const int status =

@@ -129,6 +129,21 @@ constexpr int kRetryExplicitAfter = 20;  ///< implicit steps, when the system gi
 
 enum Phase : int { explicit_steps = 0, implicit_steps = 1 };
 
+/// Event location: a crossing within the first or the last 1 % of a step is taken as at its
+/// start or end (one at the start is a state resting on the switching surface, which would
+/// otherwise be located again at every step); the step
+/// to a located crossing goes 0.1 % beyond the secant's estimate (so that it lands past it, not
+/// just before, which would leave a sliver to cross); at most 4 retakes per crossing.
+constexpr double kAcceptCrossing = 0.99;
+constexpr double kCrossingMargin = 1e-3;
+constexpr int kMaxEventIterations = 4;
+
+/// The span left to t_out is covered in the fewest equal steps no longer than this times the
+/// proposed step: the proposal carries a safety factor of 0.9, so a step 10 % longer than it
+/// still passes the error test most of the time, and one step instead of two per advance is
+/// worth an occasional rejection.
+constexpr double kStretch = 1.1;
+
 class RosenbrockStepper final : public Stepper {
  public:
   RosenbrockStepper(RhsAdapter& rhs, const Settings& settings, bool switching)
@@ -140,7 +155,10 @@ class RosenbrockStepper final : public Stepper {
         absolute_tolerance_(settings.absolute_tolerance),
         max_step_(settings.max_step),
         max_steps_(settings.max_steps_per_advance),
-        n_(rhs.size()) {
+        n_(rhs.size()),
+        events_(rhs.switching_function_count()) {
+    g0_.resize(events_);
+    g1_.resize(events_);
     for (auto& u : u_) u.resize(n_);
     for (auto& k : k_) k.resize(n_);
     f0_.resize(n_);
@@ -178,6 +196,13 @@ class RosenbrockStepper final : public Stepper {
     bool jacobian_current = false;
     bool rejected_here = false;  // a rejection since the last accepted step: no growth after it
     double h_proposed = h;
+    // Switching functions: their signs at (t, x); a step across a change is cut at the crossing.
+    if (events_ > 0) {
+      if (int status = rhs_.switching_functions(t, x.data(), g0_.data())) return fail(outcome, status, message, t);
+    }
+    double forced_step = 0.0;  // the next attempt ends at a located crossing
+    double step_before_event = 0.0;
+    int event_iterations = 0;
     while (t < t_out) {
       if (outcome.steps + outcome.error_test_failures >= max_steps_) {
         outcome.failure = Failure::too_much_work;
@@ -189,9 +214,13 @@ class RosenbrockStepper final : public Stepper {
       // t_out would leave a sliver whose small error makes the controller propose a step too
       // long for the next advance (one rejection per communication step, measured).
       const double remaining = t_out - t;
-      const double pieces = std::ceil(remaining / h * (1.0 - 1e-4));
-      const bool last = pieces <= 1.0;
-      const double h_step = last ? remaining : remaining / pieces;
+      const double pieces = std::ceil(remaining / (kStretch * h) * (1.0 - 1e-4));
+      bool last = pieces <= 1.0;
+      double h_step = last ? remaining : remaining / pieces;
+      if (forced_step > 0.0 && forced_step < h_step) {
+        h_step = forced_step;
+        last = false;
+      }
       const double t_next = last ? t_out : t + h_step;
 
       if (switching_) choose_phase(rate, h_step);
@@ -206,9 +235,28 @@ class RosenbrockStepper final : public Stepper {
       if (status < 0) return fail(outcome, status, message, t);
       if (status == 0) norm = error_norm(x);
 
+      if (norm <= 1.0 && events_ > 0) {
+        if (int s = rhs_.switching_functions(t_next, x_new_.data(), g1_.data())) return fail(outcome, s, message, t);
+        const double crossing = earliest_crossing();
+        if (crossing < kAcceptCrossing && crossing > 1.0 - kAcceptCrossing && event_iterations < kMaxEventIterations) {
+          // Located by the secant of g: the step is retaken to end just past the crossing, so
+          // that the discontinuity of f falls between two steps, not inside one (inside, the
+          // error control would shrink the step around it: up to 180 right-hand sides for one
+          // wall impact of the arm, measured).
+          if (event_iterations == 0) step_before_event = h_step;
+          forced_step = crossing * h_step * (1.0 + kCrossingMargin);
+          ++event_iterations;
+          ++outcome.error_test_failures;
+          continue;
+        }
+      }
       if (norm <= 1.0) {
         x = x_new_;
         t = t_next;
+        if (events_ > 0) std::swap(g0_, g1_);
+        const bool after_event = event_iterations > 0;
+        event_iterations = 0;
+        forced_step = 0.0;
         outcome.t_reached = t;
         ++outcome.steps;
         if (implicit) {
@@ -222,6 +270,8 @@ class RosenbrockStepper final : public Stepper {
         // 5x and none right after a rejection.
         const double growth = norm > 0.0 ? 0.9 * std::pow(norm, implicit ? -1.0 / 3.0 : -1.0 / 5.0) : 5.0;
         h_proposed = h_step * std::clamp(growth, 0.2, rejected_here ? 1.0 : 5.0);
+        // Past a crossing, the step the controller chose before it (the next one decides).
+        if (after_event) h_proposed = std::max(h_proposed, step_before_event);
         if (max_step_ > 0.0) h_proposed = std::min(h_proposed, max_step_);
         h = h_proposed;
         rejected_here = false;
@@ -235,6 +285,7 @@ class RosenbrockStepper final : public Stepper {
       // system, a non-finite value), which a shorter step may cure.
       ++outcome.error_test_failures;
       rejected_here = true;
+      forced_step = 0.0;
       h = status == 0 && std::isfinite(norm)
               ? h_step * std::max(0.2, 0.9 * std::pow(norm, implicit ? -1.0 / 3.0 : -1.0 / 5.0))
               : 0.25 * h_step;
@@ -276,6 +327,19 @@ class RosenbrockStepper final : public Stepper {
       error_ += T.error[i] * u_[i];
     }
     return x_new_.allFinite() ? 0 : 1;
+  }
+
+  /// The first crossing of a switching function within the step just taken, as the fraction
+  /// of the step where the line through g(start) and g(end) is zero; 1 when none changed sign.
+  double earliest_crossing() const {
+    double first = 1.0;
+    for (int i = 0; i < events_; ++i) {
+      const double a = g0_[i], b = g1_[i];
+      if ((a > 0.0) == (b > 0.0)) continue;
+      const double fraction = a / (a - b);
+      if (fraction < first) first = std::max(0.0, fraction);
+    }
+    return first;
   }
 
   /// Before a step of h: the phase for it, from the stiff rate of the system at the step's
@@ -401,6 +465,8 @@ class RosenbrockStepper final : public Stepper {
   double relative_tolerance_, absolute_tolerance_, max_step_;
   long max_steps_;
   int n_;
+  int events_;  ///< switching functions of the system
+  Eigen::VectorXd g0_, g1_;  ///< their values at the step's start and end
   std::array<Eigen::VectorXd, kStages> u_;
   Eigen::VectorXd f0_, stage_, x_new_, error_, work_;
   // Without the system's own solves: a dense W = df/dx and an LU of I - gamma h W.

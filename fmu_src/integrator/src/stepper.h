@@ -51,6 +51,9 @@ class RhsAdapter {
   int solve(double* b);
   /// OdeSystem::stiff_rate, negative when unknown or when it throws or is not finite.
   double stiff_rate(double t, const double* x);
+  /// OdeSystem::switching_function_count (0 when it throws) and switching_functions.
+  int switching_function_count() const;
+  int switching_functions(double t, const double* x, double* g);
 
   long evaluations() const { return evaluations_; }
 

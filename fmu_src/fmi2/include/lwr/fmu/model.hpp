@@ -15,6 +15,7 @@
 // anything when they refuse, so the importer can correct the values and try again.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -124,6 +125,16 @@ class Model {
   /// Brings outputs and calculated parameters up to date with the current parameters, inputs
   /// and state (in Initialization Mode too, from the start parameters).
   virtual void compute_outputs() {}
+
+  /// The same for the output groups in the mask only (bit g: the variables declared with
+  /// VariableBuilder::group(g)). The glue asks for the groups of the variables being read that
+  /// are out of date, so that an importer reading the joint angles does not pay for the link
+  /// poses and energies. A model without groups has everything in group 0 and need not
+  /// override this.
+  virtual void compute_output_groups(std::uint32_t groups) {
+    (void)groups;
+    compute_outputs();
+  }
 
   /// Advances the state from time t [s] to t + h [s], inputs held at their current values.
   virtual StepResult do_step(double t, double h) = 0;

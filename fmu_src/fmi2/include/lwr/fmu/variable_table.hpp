@@ -79,6 +79,9 @@ struct Variable {
   /// Initial unknowns: the knowns (inputs, exact-initial variables) the initial value depends
   /// on (ModelStructure/InitialUnknowns). Unset: depends on every known.
   std::optional<std::vector<std::string>> initial_dependencies;
+  /// Outputs, locals and calculated parameters: which Model::compute_output_groups() group
+  /// computes the value (0..31). Inputs and parameters are never computed.
+  int group = 0;
   Access access;
 };
 
@@ -142,6 +145,8 @@ class VariableBuilder {
   VariableBuilder& depends_on(std::vector<std::string> inputs);
   /// Initial unknowns: the knowns (by name) the initial value is computed from.
   VariableBuilder& initially_depends_on(std::vector<std::string> knowns);
+  /// The output group that computes these variables (0..31; see Model::compute_output_groups).
+  VariableBuilder& group(int group);
 
  private:
   template <class F>

@@ -67,6 +67,16 @@ class OdeSystem {
   /// workspace. The switching method (Method::ck45_ros34pw2) uses it to choose between its
   /// explicit and its linearly implicit step.
   virtual double stiff_rate(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& /*x*/) { return -1.0; }
+
+  /// Switching functions: g_i(t, x) whose sign changes where f jumps (a joint entering a limit
+  /// wall whose damper pushes at once). The methods of this project's own steppers
+  /// (ros34pw2, ck45_ros34pw2) end a step at a crossing instead of letting the error control
+  /// shrink the steps around it. A constant count; 0: none.
+  virtual int switching_function_count() const { return 0; }
+  virtual int switching_functions(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& /*x*/,
+                                  Eigen::Ref<Eigen::VectorXd> /*g*/) {
+    return -1;
+  }
 };
 
 }  // namespace lwr::integrator
