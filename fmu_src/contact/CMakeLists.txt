@@ -3,6 +3,7 @@
 add_library(lwr_contact STATIC
   src/shape.cpp
   src/distance.cpp
+  src/bounds.cpp
   src/collide.cpp
   src/contact_law.cpp
   src/scene_reader.cpp

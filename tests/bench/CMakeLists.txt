@@ -1,6 +1,19 @@
 # Benchmarks: built with the project, run by hand or by the scripts that print their tables
 # (not by ctest). The peers they time beside ours (orocos-kdl, MuJoCo) are optional: without
 # one, its columns are left out and the configuration says which package would add them.
+# The ContactWorld replayed on a recorded arm_on_table run: its cost per communication point
+# (plain programs, no Google Benchmark).
+if(TARGET ContactWorld_fmu AND TARGET lwr_fmu_test_support)
+  add_library(lwr_contact_world_replay STATIC contact_world_replay.cpp)
+  target_include_directories(lwr_contact_world_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(lwr_contact_world_replay PUBLIC lwr_fmu_test_support)
+  target_compile_options(lwr_contact_world_replay PRIVATE -Wall -Wextra)
+  add_executable(bench_contact_world bench_contact_world.cpp)
+  target_link_libraries(bench_contact_world PRIVATE lwr_contact_world_replay)
+  target_compile_options(bench_contact_world PRIVATE -Wall -Wextra)
+  lwr_target_uses_fmu(bench_contact_world ContactWorld)
+endif()
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   lwr_missing_reference("" "Google Benchmark" libbenchmark-dev "the benchmarks (tests/bench)")

@@ -7,6 +7,15 @@
 // outputs), and its wrench is returned about its CoM in C (the arm FMU's link[k] inputs).
 // Obstacles do not move. Pairs skipped: obstacle-obstacle, and the scene's ignored pairs
 // (adjacent robot links among them).
+//
+// The cost of an evaluation is what can touch: a pair runs its narrow phase (GJK/EPA, or the
+// plane features) only when its bounds do not keep it apart: bounding spheres first, then the
+// closed-form gaps of bounds.hpp, starting from the axis that separated the pair the last time.
+// A body whose pose is bit for bit the last call's keeps its shapes' world poses, and a pair of
+// two such bodies (or of such a body and an obstacle) keeps its contact points; only the forces,
+// which depend on the twists and the law, are computed again. Neither shortcut changes a result:
+// the pairs skipped are more than a micrometre apart, far beyond the narrow phase's error, and
+// a narrow phase of the same poses gives the same points.
 #pragma once
 
 #include <vector>
@@ -62,6 +71,14 @@ class World {
   double dissipated_power() const { return dissipated_power_; }
   /// Number of shape pairs that are checked.
   std::size_t pair_count() const { return pairs_.size(); }
+  /// Of these, in the last evaluation: the pairs whose narrow phase ran, and the pairs that kept
+  /// their contact points from the call before because neither side moved.
+  std::size_t narrow_phase_count() const { return narrow_phase_count_; }
+  std::size_t unchanged_pair_count() const { return unchanged_pair_count_; }
+
+  /// Pairs farther apart than this along an axis of their bounds are not passed to the narrow
+  /// phase [m]: a thousand times the narrow phase's tolerance, far below any depth that matters.
+  static constexpr double kBoundsMargin = 1e-6;
 
  private:
   struct Pair {
@@ -70,6 +87,12 @@ class World {
     std::size_t shape_a;
     int body_b;
     std::size_t shape_b;
+    // What the last evaluation found, for the next one.
+    Vec3 separating_axis = Vec3::Zero();  ///< the axis that kept them apart, or zero
+    std::size_t first_point = 0;          ///< its contact points in points_
+    std::size_t capacity = 0;             ///< the most points the pair can have
+    std::size_t point_count = 0;
+    bool known = false;                   ///< points_ holds this pair's points for the last poses
   };
 
   Scene scene_;
@@ -80,6 +103,12 @@ class World {
   std::vector<ContactPoint> scratch_;
   std::vector<Pose> X_WS_;        ///< per body slot, the world poses of its shapes (flattened)
   std::vector<std::size_t> first_shape_;  ///< per body slot, its first entry in X_WS_
+  std::vector<Pose> last_X_WC_;           ///< per body slot, the pose of the last evaluation
+  std::vector<char> moved_;               ///< per body slot: pose not bit for bit the last one
+  bool evaluated_ = false;                ///< whether last_X_WC_ and the pairs' points are set
+  std::vector<ContactPoint> points_;      ///< every pair's contact points, capacity() each
+  std::size_t narrow_phase_count_ = 0;
+  std::size_t unchanged_pair_count_ = 0;
   double max_depth_ = 0.0;
   double total_normal_force_ = 0.0;
   double elastic_energy_ = 0.0;
