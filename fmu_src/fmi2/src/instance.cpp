@@ -329,6 +329,7 @@ Instance* Instance::instantiate(const FmuDefinition& definition, fmi2String inst
       for (const std::string& problem : problems) text += "\n  " + problem;
       return refuse(text);
     }
+    instance->index_variables();
     instance->guid_ = interface_guid(info, instance->table_);
     if (instance->guid_ != guid) {
       return refuse("GUID mismatch: the importer expects " + std::string(guid) +
@@ -428,11 +429,42 @@ void Instance::refresh_outputs() {
   }
 }
 
+void Instance::index_variables() {
+  const std::vector<Variable>& variables = table_.variables();
+  real_min_.assign(variables.size(), std::nullopt);
+  real_max_.assign(variables.size(), std::nullopt);
+  fmi2ValueReference largest = 0;
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    const Variable& v = variables[i];
+    largest = std::max(largest, v.vr);
+    if (v.type != VariableType::real) continue;
+    real_min_[i] = effective_min(definition_.info, v);
+    real_max_[i] = effective_max(definition_.info, v);
+  }
+  // A table of at most 64 Ki entries (256 KiB), and not much larger than the variables'
+  // own storage; the FMUs here number theirs from 1 to a few thousand.
+  index_of_vr_.clear();
+  if (largest < 65536 && largest <= 64 * variables.size() + 1024) {
+    index_of_vr_.assign(std::size_t{largest} + 1, kNoVariable);
+    for (std::size_t i = 0; i < variables.size(); ++i) {
+      // Aliases share a reference; the table's find() gives the first declared.
+      std::uint32_t& slot = index_of_vr_[variables[i].vr];
+      if (slot == kNoVariable) slot = static_cast<std::uint32_t>(i);
+    }
+  }
+}
+
+const Variable* Instance::find_variable(fmi2ValueReference vr) const {
+  if (index_of_vr_.empty()) return table_.find(vr);
+  if (vr >= index_of_vr_.size() || index_of_vr_[vr] == kNoVariable) return nullptr;
+  return &table_.variables()[index_of_vr_[vr]];
+}
+
 bool Instance::resolve(const fmi2ValueReference vr[], std::size_t nvr, VariableType type,
                        const char* type_name) {
   resolved_.clear();
   for (std::size_t i = 0; i < nvr; ++i) {
-    const Variable* v = table_.find(vr[i]);
+    const Variable* v = find_variable(vr[i]);
     if (v == nullptr) {
       reject("unknown value reference " + std::to_string(vr[i]) + " (vr[" +
              std::to_string(i) + "])");
@@ -452,6 +484,11 @@ bool Instance::resolve(const fmi2ValueReference vr[], std::size_t nvr, VariableT
 
 std::optional<std::string> Instance::why_not_settable(const Variable& v) const {
   // FMI 2.0 section 4.2.4 (state machine) with section 2.2.7 (initial).
+  // The case of every step first: an input, in any phase that takes values.
+  if (v.causality == Causality::input && v.variability != Variability::constant &&
+      (phase_ == kStepComplete || phase_ == kInstantiated || phase_ == kInitializationMode)) {
+    return std::nullopt;
+  }
   if (v.variability == Variability::constant) return "it is a constant";
   if (v.causality == Causality::independent) return "it is the independent variable";
   const bool input = v.causality == Causality::input;
@@ -663,16 +700,18 @@ fmi2Status Instance::set_values(const fmi2ValueReference vr[], std::size_t nvr,
 
 namespace {
 
-std::optional<std::string> outside_bounds(const ModelInfo& info, const Variable& v,
+std::optional<std::string> outside_bounds(const std::optional<double>& lo, const std::optional<double>& hi,
                                           double value) {
-  const auto lo = effective_min(info, v);
-  const auto hi = effective_max(info, v);
   if ((lo && value < *lo) || (hi && value > *hi)) {
     return "value " + format_real(value) + " outside [" +
            (lo ? format_real(*lo) : std::string("-inf")) + ", " +
            (hi ? format_real(*hi) : std::string("inf")) + "]";
   }
   return std::nullopt;
+}
+
+std::optional<std::string> outside_bounds(const ModelInfo& info, const Variable& v, double value) {
+  return outside_bounds(effective_min(info, v), effective_max(info, v), value);
 }
 
 struct RealStorage {
@@ -712,6 +751,12 @@ std::optional<std::string> real_refusal(const ModelInfo& info, const Variable& v
   return outside_bounds(info, v, x);
 }
 
+/// The same with the variable's bounds looked up already.
+std::optional<std::string> real_refusal(const std::optional<double>& lo, const std::optional<double>& hi, double x) {
+  if (!std::isfinite(x)) return "value " + format_real(x) + " is not finite";
+  return outside_bounds(lo, hi, x);
+}
+
 /// Why fmi2SetInteger refuses `x` for `v`, or nothing.
 std::optional<std::string> integer_refusal(const ModelInfo& info, const Variable& v, fmi2Integer x) {
   if (v.type == VariableType::enumeration) {
@@ -733,8 +778,11 @@ std::optional<std::string> integer_refusal(const ModelInfo& info, const Variable
 
 fmi2Status Instance::set_real(const fmi2ValueReference vr[], std::size_t nvr,
                               const fmi2Real value[]) {
-  const ModelInfo& info = definition_.info;
-  auto check = [&info](const Variable& v, fmi2Real x) { return real_refusal(info, v, x); };
+  const Variable* const first = table_.variables().data();
+  auto check = [this, first](const Variable& v, fmi2Real x) {
+    const std::size_t i = static_cast<std::size_t>(&v - first);
+    return real_refusal(real_min_[i], real_max_[i], x);
+  };
   return set_values(vr, nvr, value, VariableType::real, "Real", check, RealStorage{});
 }
 
