@@ -28,40 +28,71 @@ std::size_t most_points(const Shape& a, const Shape& b) {
 
 World::World(Scene scene) : scene_(std::move(scene)) {
   const int slots = scene_.body_slots;
-  body_of_slot_.assign(slots, nullptr);
-  first_shape_.assign(slots + 1, 0);
+  has_body_.assign(slots, 0);
   for (const SceneBody& b : scene_.bodies) {
     if (b.index < 1 || b.index > slots) throw std::invalid_argument("World: body index outside the slots");
-    body_of_slot_[b.index - 1] = &b;
+    has_body_[b.index - 1] = 1;
   }
-  for (int k = 0; k < slots; ++k)
-    first_shape_[k + 1] = first_shape_[k] + (body_of_slot_[k] ? body_of_slot_[k]->shapes.size() : 0);
-  X_WS_.resize(first_shape_[slots]);
+  // Every shape in one array: the obstacles' (their world poses are fixed), then each body's.
+  std::vector<std::size_t> first_obstacle_shape;
+  for (const Obstacle& o : scene_.obstacles) {
+    first_obstacle_shape.push_back(shapes_.size());
+    for (const PlacedShape& s : o.shapes) {
+      shapes_.push_back({s.shape, s.X_FS, s.shape.bounding_radius()});
+      X_WS_.push_back(s.X_FS);
+    }
+  }
+  first_shape_.assign(slots + 1, shapes_.size());
+  sphere_centre_C_.assign(slots, Vec3::Zero());
+  sphere_radius_.assign(slots, 0.0);
+  sphere_centre_W_.assign(slots, Vec3::Zero());
+  for (int k = 0; k < slots; ++k) {
+    first_shape_[k] = shapes_.size();
+    const SceneBody* body = scene_.body(k + 1);
+    if (!body || body->shapes.empty()) continue;
+    // A sphere holding the body's shapes: about the mean of their origins.
+    Vec3 centre = Vec3::Zero();
+    for (const PlacedShape& s : body->shapes) centre += s.X_FS.p;
+    centre /= static_cast<double>(body->shapes.size());
+    double radius = 0.0;
+    for (const PlacedShape& s : body->shapes) {
+      shapes_.push_back({s.shape, s.X_FS, s.shape.bounding_radius()});
+      radius = std::max(radius, (s.X_FS.p - centre).norm() + s.shape.bounding_radius());
+    }
+    sphere_centre_C_[k] = centre;
+    sphere_radius_[k] = radius;
+  }
+  first_shape_[slots] = shapes_.size();
+  X_WS_.resize(shapes_.size());
   bodies_.assign(slots, BodyContacts{});
 
   // Every pair of shapes that may touch, decided once: obstacles against bodies, then bodies
   // against bodies of higher index. A is the obstacle or the lower body; normals point A -> B.
-  for (const SceneBody& b : scene_.bodies) {
+  const auto add_group = [&](int body_a, int obstacle_a, int body_b, std::size_t first_a, std::size_t count_a) {
+    for (std::size_t sa = first_a; sa < first_a + count_a; ++sa) {
+      Group g{body_a, obstacle_a, body_b, pairs_.size(), pairs_.size()};
+      for (std::size_t sb = first_shape_[body_b - 1]; sb < first_shape_[body_b]; ++sb) pairs_.push_back({sa, sb});
+      g.end_pair = pairs_.size();
+      // Two bodies form one group; an obstacle forms one per shape.
+      if (body_a != 0 && sa > first_a) groups_.back().end_pair = g.end_pair;
+      else if (g.end_pair > g.first_pair) groups_.push_back(g);
+    }
+  };
+  for (const SceneBody& b : scene_.bodies)
     for (std::size_t o = 0; o < scene_.obstacles.size(); ++o) {
       if (scene_.ignored_obstacle_pairs.count({b.index, o})) continue;
-      for (std::size_t sa = 0; sa < scene_.obstacles[o].shapes.size(); ++sa)
-        for (std::size_t sb = 0; sb < b.shapes.size(); ++sb)
-          pairs_.push_back({0, static_cast<int>(o), sa, b.index, sb});
+      add_group(0, static_cast<int>(o), b.index, first_obstacle_shape[o], scene_.obstacles[o].shapes.size());
     }
-  }
   for (const SceneBody& a : scene_.bodies)
     for (const SceneBody& b : scene_.bodies) {
       if (b.index <= a.index || scene_.ignored_body_pairs.count({a.index, b.index})) continue;
-      for (std::size_t sa = 0; sa < a.shapes.size(); ++sa)
-        for (std::size_t sb = 0; sb < b.shapes.size(); ++sb) pairs_.push_back({a.index, -1, sa, b.index, sb});
+      add_group(a.index, -1, b.index, first_shape_[a.index - 1], a.shapes.size());
     }
   // Room for every pair's points, so that an evaluation allocates nothing.
   std::size_t points = 0;
   for (Pair& pair : pairs_) {
-    const Shape& a = pair.body_a == 0 ? scene_.obstacles[pair.obstacle_a].shapes[pair.shape_a].shape
-                                      : body_of_slot_[pair.body_a - 1]->shapes[pair.shape_a].shape;
     pair.first_point = points;
-    pair.capacity = most_points(a, body_of_slot_[pair.body_b - 1]->shapes[pair.shape_b].shape);
+    pair.capacity = most_points(shapes_[pair.shape_a].shape, shapes_[pair.shape_b].shape);
     points += pair.capacity;
   }
   points_.resize(points);
@@ -78,14 +109,14 @@ void World::evaluate(const std::vector<BodyMotion>& motions, const ContactLaw& l
                                 std::to_string(slots) + " body slots");
   for (int k = 0; k < slots; ++k) {
     bodies_[k] = BodyContacts{};
-    if (!body_of_slot_[k]) continue;
+    if (!has_body_[k]) continue;
     // Bit for bit, not ==: -0.0 and 0.0 may round differently further on.
     const Pose& X_WC = motions[k].X_WC;
     moved_[k] = !evaluated_ || std::memcmp(&X_WC, &last_X_WC_[k], sizeof(Pose)) != 0;
     if (!moved_[k]) continue;
     last_X_WC_[k] = X_WC;
-    const auto& shapes = body_of_slot_[k]->shapes;
-    for (std::size_t s = 0; s < shapes.size(); ++s) X_WS_[first_shape_[k] + s] = X_WC * shapes[s].X_FS;
+    for (std::size_t s = first_shape_[k]; s < first_shape_[k + 1]; ++s) X_WS_[s] = X_WC * shapes_[s].X_FS;
+    sphere_centre_W_[k] = X_WC.transform_point(sphere_centre_C_[k]);
   }
   // A call that throws below leaves no pair's points half updated: they are only trusted again
   // once this one has finished.
@@ -110,56 +141,71 @@ void World::evaluate(const std::vector<BodyMotion>& motions, const ContactLaw& l
     b.normal_force += f_n;
   };
 
-  for (Pair& pair : pairs_) {
-    if (pair.known && !moved_[pair.body_b - 1] && (pair.body_a == 0 || !moved_[pair.body_a - 1])) {
-      ++unchanged_pair_count_;
+  for (Group& g : groups_) {
+    if (!moved_[g.body_b - 1] && (g.body_a == 0 || !moved_[g.body_a - 1])) {
+      // Neither side moved: the pairs keep their points.
+      unchanged_pair_count_ += g.end_pair - g.first_pair;
     } else {
-      pair.known = false;
-      pair.point_count = 0;
-      const PlacedShape& b = body_of_slot_[pair.body_b - 1]->shapes[pair.shape_b];
-      const Pose& X_WB = X_WS_[first_shape_[pair.body_b - 1] + pair.shape_b];
-      const Shape* shape_a;
-      const Pose* X_WA;
-      if (pair.body_a == 0) {
-        const PlacedShape& a = scene_.obstacles[pair.obstacle_a].shapes[pair.shape_a];
-        shape_a = &a.shape;
-        X_WA = &a.X_FS;
+      // Broad phase, first for the whole group: B's bounding sphere against the obstacle shape
+      // (in closed form) or against A's bounding sphere.
+      bool apart;
+      const Shape ball_b = Shape::sphere(sphere_radius_[g.body_b - 1]);
+      const Pose X_W_ball_b{Mat3::Identity(), sphere_centre_W_[g.body_b - 1]};
+      if (g.body_a == 0) {
+        const std::size_t a = pairs_[g.first_pair].shape_a;
+        g.separating_axis = separating_axis(shapes_[a].shape, X_WS_[a], ball_b, X_W_ball_b, kBoundsMargin, g.separating_axis);
+        apart = !g.separating_axis.isZero(0.0);
       } else {
-        shape_a = &body_of_slot_[pair.body_a - 1]->shapes[pair.shape_a].shape;
-        X_WA = &X_WS_[first_shape_[pair.body_a - 1] + pair.shape_a];
+        apart = (sphere_centre_W_[g.body_b - 1] - sphere_centre_W_[g.body_a - 1]).norm() >
+                sphere_radius_[g.body_b - 1] + sphere_radius_[g.body_a - 1] + kBoundsMargin;
       }
-      // Broad phase: bounding spheres (a plane has none), then the closed-form gaps along the
-      // candidate axes, the last separating one first.
-      const bool far = shape_a->type != Shape::Type::plane &&
-                       (X_WB.p - X_WA->p).norm() > b.shape.bounding_radius() + shape_a->bounding_radius();
-      if (!far) {
-        pair.separating_axis = separating_axis(*shape_a, *X_WA, b.shape, X_WB, kBoundsMargin, pair.separating_axis);
-        if (pair.separating_axis.isZero(0.0)) {
-          ++narrow_phase_count_;
-          scratch_.clear();
-          collide(*shape_a, *X_WA, b.shape, X_WB, scratch_);
-          if (scratch_.size() > pair.capacity) throw std::logic_error("World: more contact points than a pair can have");
-          std::copy(scratch_.begin(), scratch_.end(), points_.begin() + static_cast<std::ptrdiff_t>(pair.first_point));
-          pair.point_count = scratch_.size();
+      // Then each pair: bounding spheres (a plane has none), then the closed-form gaps along
+      // the candidate axes, the last separating one first; the narrow phase for the rest.
+      for (std::size_t p = g.first_pair; p < g.end_pair; ++p) {
+        Pair& pair = pairs_[p];
+        const bool touched_before = pair.point_count > 0;
+        pair.point_count = 0;
+        if (apart) continue;
+        const ShapeSlot& a = shapes_[pair.shape_a];
+        const ShapeSlot& b = shapes_[pair.shape_b];
+        const Pose& X_WA = X_WS_[pair.shape_a];
+        const Pose& X_WB = X_WS_[pair.shape_b];
+        if (a.shape.type != Shape::Type::plane &&
+            (X_WB.p - X_WA.p).norm() > a.bounding_radius + b.bounding_radius + kBoundsMargin)
+          continue;
+        // A pair that touched at the last call (no axis kept it apart) most likely still does:
+        // straight to the narrow phase, which decides in any case.
+        const bool touched = pair.separating_axis.isZero(0.0) && touched_before;
+        if (!touched) {
+          pair.separating_axis = separating_axis(a.shape, X_WA, b.shape, X_WB, kBoundsMargin, pair.separating_axis);
+          if (!pair.separating_axis.isZero(0.0)) continue;
         }
+        ++narrow_phase_count_;
+        scratch_.clear();
+        collide(a.shape, X_WA, b.shape, X_WB, scratch_);
+        if (scratch_.size() > pair.capacity) throw std::logic_error("World: more contact points than a pair can have");
+        std::copy(scratch_.begin(), scratch_.end(), points_.begin() + static_cast<std::ptrdiff_t>(pair.first_point));
+        pair.point_count = scratch_.size();
       }
-      pair.known = true;
     }
-    for (std::size_t i = 0; i < pair.point_count; ++i) {
-      const ContactPoint& c = points_[pair.first_point + i];
-      const Vec3 v_rel = point_velocity(pair.body_b, c.point_W) - point_velocity(pair.body_a, c.point_W);
-      const ContactForce f = contact_force(law, c.depth, c.normal_W, v_rel);
-      apply(pair.body_b, c.point_W, f.force_on_B, c, f.normal_force);
-      if (pair.body_a != 0) apply(pair.body_a, c.point_W, -f.force_on_B, c, f.normal_force);
-      contacts_.push_back({pair.body_a, pair.obstacle_a, pair.body_b, c, f});
-      max_depth_ = std::max(max_depth_, c.depth);
-      total_normal_force_ += f.normal_force;
-      elastic_energy_ += f.elastic_energy;
-      dissipated_power_ += f.dissipated_power;
+    for (std::size_t p = g.first_pair; p < g.end_pair; ++p) {
+      const Pair& pair = pairs_[p];
+      for (std::size_t i = 0; i < pair.point_count; ++i) {
+        const ContactPoint& c = points_[pair.first_point + i];
+        const Vec3 v_rel = point_velocity(g.body_b, c.point_W) - point_velocity(g.body_a, c.point_W);
+        const ContactForce f = contact_force(law, c.depth, c.normal_W, v_rel);
+        apply(g.body_b, c.point_W, f.force_on_B, c, f.normal_force);
+        if (g.body_a != 0) apply(g.body_a, c.point_W, -f.force_on_B, c, f.normal_force);
+        contacts_.push_back({g.body_a, g.obstacle_a, g.body_b, c, f});
+        max_depth_ = std::max(max_depth_, c.depth);
+        total_normal_force_ += f.normal_force;
+        elastic_energy_ += f.elastic_energy;
+        dissipated_power_ += f.dissipated_power;
+      }
     }
   }
   for (int k = 0; k < slots; ++k) {
-    if (!body_of_slot_[k]) continue;
+    if (!has_body_[k]) continue;
     const Mat3& R = motions[k].X_WC.R;
     out[k].W_C.force = R.transpose() * out[k].W_C.force;
     out[k].W_C.moment = R.transpose() * out[k].W_C.moment;

@@ -81,32 +81,47 @@ class World {
   static constexpr double kBoundsMargin = 1e-6;
 
  private:
+  /// A shape of an obstacle or a body, with what the broad phase needs of it.
+  struct ShapeSlot {
+    Shape shape;
+    Pose X_FS;                    ///< in its obstacle's W or its body's C
+    double bounding_radius = 0.0;  ///< Shape::bounding_radius()
+  };
+  /// Two shapes that may touch, and what the last evaluation found for them.
   struct Pair {
-    int body_a;          ///< 0 when A is an obstacle
-    int obstacle_a;      ///< -1 when A is a body
-    std::size_t shape_a;
-    int body_b;
-    std::size_t shape_b;
-    // What the last evaluation found, for the next one.
+    std::size_t shape_a, shape_b;         ///< in shapes_
     Vec3 separating_axis = Vec3::Zero();  ///< the axis that kept them apart, or zero
     std::size_t first_point = 0;          ///< its contact points in points_
     std::size_t capacity = 0;             ///< the most points the pair can have
     std::size_t point_count = 0;
-    bool known = false;                   ///< points_ holds this pair's points for the last poses
+  };
+  /// The pairs of one obstacle shape and a body, or of two bodies: consecutive in pairs_, and
+  /// skipped together when the body's bounding sphere keeps them apart.
+  struct Group {
+    int body_a;                ///< 0 when A is an obstacle
+    int obstacle_a;            ///< -1 when A is a body
+    int body_b;
+    std::size_t first_pair, end_pair;
+    Vec3 separating_axis = Vec3::Zero();  ///< for an obstacle: the one from B's sphere, or zero
   };
 
   Scene scene_;
-  std::vector<const SceneBody*> body_of_slot_;  ///< null for empty slots
+  std::vector<char> has_body_;          ///< per body slot
+  std::vector<ShapeSlot> shapes_;       ///< the obstacles' shapes, then each body's
+  std::vector<Pose> X_WS_;              ///< per shape, its world pose (fixed for obstacles)
+  std::vector<std::size_t> first_shape_;  ///< per body slot, its first entry in shapes_ (and one past the last)
+  std::vector<Vec3> sphere_centre_C_;   ///< per body slot, the centre of a sphere holding its shapes, in C
+  std::vector<double> sphere_radius_;   ///< and its radius [m]
+  std::vector<Vec3> sphere_centre_W_;   ///< that centre in the world, for the present poses
   std::vector<Pair> pairs_;
+  std::vector<Group> groups_;
   std::vector<BodyContacts> bodies_;
   std::vector<ContactRecord> contacts_;
   std::vector<ContactPoint> scratch_;
-  std::vector<Pose> X_WS_;        ///< per body slot, the world poses of its shapes (flattened)
-  std::vector<std::size_t> first_shape_;  ///< per body slot, its first entry in X_WS_
   std::vector<Pose> last_X_WC_;           ///< per body slot, the pose of the last evaluation
   std::vector<char> moved_;               ///< per body slot: pose not bit for bit the last one
   bool evaluated_ = false;                ///< whether last_X_WC_ and the pairs' points are set
-  std::vector<ContactPoint> points_;      ///< every pair's contact points, capacity() each
+  std::vector<ContactPoint> points_;      ///< every pair's contact points, capacity each
   std::size_t narrow_phase_count_ = 0;
   std::size_t unchanged_pair_count_ = 0;
   double max_depth_ = 0.0;
