@@ -1,5 +1,5 @@
 # Tests of the contact library (fmu_src/contact), one file per source file.
-foreach(name test_shape test_distance test_collide test_contact_law test_scene_reader test_world)
+foreach(name test_shape test_distance test_bounds test_collide test_contact_law test_scene_reader test_world)
   add_executable(contact_${name} ${name}.cpp)
   target_link_libraries(contact_${name} PRIVATE lwr_contact GTest::gtest_main)
   target_compile_definitions(contact_${name} PRIVATE
