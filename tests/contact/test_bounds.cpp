@@ -1,7 +1,7 @@
 // The broad phase's closed forms against the support functions and against GJK/EPA
 // (signed_distance) on random configurations: half-widths are the support function, every gap
 // is a lower bound of the signed distance (so a pair it separates cannot touch), and it is
-// exact where it should be (a sphere against a sphere or a box, anything against a plane).
+// exact where it should be (a sphere against anything, anything against a plane).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -67,8 +67,8 @@ TEST(Bounds, EveryGapIsALowerBoundOfTheSignedDistance) {
 }
 
 // separating_axis only ever separates pairs that are apart by more than its margin, for any
-// margin and any hint; and for a sphere against a sphere or a box its candidates hold the
-// exact direction, so a margin just below the distance still finds an axis.
+// margin and any hint; and for a sphere against any shape its candidate is the exact
+// direction, so a margin just below the distance still finds an axis.
 TEST(Bounds, SeparatingAxisSeparatesOnlyPairsApartByTheMargin) {
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> margin_of(0.0, 0.05);
@@ -89,8 +89,7 @@ TEST(Bounds, SeparatingAxisSeparatesOnlyPairsApartByTheMargin) {
           EXPECT_GT(gap_along(a, X_A, b, X_B, axis), margin);
           EXPECT_GT(d, margin - 1e-9);
         }
-        const bool sphere_pair = (a.type == Shape::Type::sphere && (b.type == Shape::Type::sphere || b.type == Shape::Type::box)) ||
-                                 (b.type == Shape::Type::sphere && a.type == Shape::Type::box);
+        const bool sphere_pair = a.type == Shape::Type::sphere || b.type == Shape::Type::sphere;
         if (sphere_pair && d > 1e-6) {
           ++exact_cases;
           EXPECT_FALSE(separating_axis(a, X_A, b, X_B, d - 1e-9, Vec3::Zero()).isZero(0.0));

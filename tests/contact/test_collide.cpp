@@ -109,6 +109,30 @@ TEST(Collide, ConvexPairsGiveTheirDeepestPointMidway) {
   EXPECT_TRUE(c.empty());
 }
 
+// A sphere and a box go through the closed form whichever comes first: the same point and
+// depth, the normal reversed, and what GJK/EPA give (to their tolerance).
+TEST(Collide, SphereAndBoxEitherWayRound) {
+  const Shape box = Shape::box(Vec3(0.8, 1.2, 0.04)), ball = Shape::sphere(0.07);
+  const Pose X_box = at(Vec3(0.65, 0, 0.28));
+  for (const double z : {0.369, 0.35, 0.33, 0.30}) {  // apart, shallow, deep, centre in the top
+    const Pose X_ball = rotated(Vec3(1, 2, 3), 0.4, Vec3(0.9, 0.3, z));
+    std::vector<ContactPoint> box_first, ball_first;
+    collide(box, X_box, ball, X_ball, box_first);
+    collide(ball, X_ball, box, X_box, ball_first);
+    SCOPED_TRACE("z = " + std::to_string(z));
+    const Proximity gjk = signed_distance(box, X_box, ball, X_ball);
+    ASSERT_EQ(box_first.size(), gjk.distance < 0.0 ? 1u : 0u);
+    ASSERT_EQ(ball_first.size(), box_first.size());
+    if (box_first.empty()) continue;
+    EXPECT_EQ(box_first[0].point_W, ball_first[0].point_W);
+    EXPECT_EQ(box_first[0].depth, ball_first[0].depth);
+    EXPECT_EQ(box_first[0].normal_W, -ball_first[0].normal_W);
+    EXPECT_NEAR(box_first[0].depth, -gjk.distance, 1e-12);
+    EXPECT_TRUE(box_first[0].normal_W.isApprox(Vec3::UnitZ(), 1e-12));
+    EXPECT_TRUE(box_first[0].point_W.isApprox(0.5 * (gjk.point_A_W + gjk.point_B_W), 1e-12));
+  }
+}
+
 TEST(Collide, PlaneMustComeFirst) {
   std::vector<ContactPoint> c;
   EXPECT_THROW(collide(Shape::sphere(0.1), Pose::Identity(), Shape::plane(), Pose::Identity(), c), std::invalid_argument);

@@ -152,6 +152,34 @@ TEST(SignedDistance, SphereAndCapsuleAgreeWithThePointSegmentDistance) {
   }
 }
 
+// The closed form the contact points use for a sphere and a box, against GJK/EPA in random
+// poses: apart, overlapping with the centre outside the box (GJK on the cores, exact), and
+// with the centre inside (EPA, to its 1e-10 m tolerance; its normal is a face normal).
+TEST(SignedDistance, SphereAgainstBoxInClosedFormAgreesWithGjkEpa) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> radius(0.01, 0.1), edge(0.04, 0.4);
+  int apart = 0, outside = 0, inside = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Shape box = Shape::box(Vec3(edge(rng), edge(rng), edge(rng)));
+    const Shape ball = Shape::sphere(radius(rng));
+    const Pose X_box = testing::random_pose(rng, 0.05), X_ball = testing::random_pose(rng, 0.2);
+    const Proximity closed = sphere_box_distance(ball, X_ball, box, X_box);
+    const Proximity gjk = signed_distance(ball, X_ball, box, X_box);
+    SCOPED_TRACE("#" + std::to_string(i) + ": distance " + std::to_string(gjk.distance));
+    const Vec3 centre_B = X_box.R.transpose() * (X_ball.p - X_box.p);
+    const bool centre_inside = (centre_B.cwiseAbs().array() <= box.half_extents.array()).all();
+    const double tolerance = centre_inside ? 1e-9 : 1e-12;
+    EXPECT_NEAR(closed.distance, gjk.distance, tolerance);
+    EXPECT_NEAR((closed.normal_W - gjk.normal_W).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((0.5 * (closed.point_A_W + closed.point_B_W) - 0.5 * (gjk.point_A_W + gjk.point_B_W)).norm(), 0.0, tolerance);
+    expect_consistent(closed, 1e-12);
+    (centre_inside ? inside : closed.distance < 0.0 ? outside : apart) += 1;
+  }
+  EXPECT_GT(apart, 300);
+  EXPECT_GT(outside, 300);
+  EXPECT_GT(inside, 300);
+}
+
 TEST(SignedDistance, CoaxialCylindersOverlapByTheirShorterExit) {
   // Radii 0.1 and 0.2, one inside the other: pushing the short one out along the axis takes
   // 0.15 + 0.05 - 0.05 = 0.15 m, sideways 0.1 + 0.2 = 0.3 m.

@@ -1,5 +1,6 @@
 #include "lwr/contact/bounds.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -9,12 +10,29 @@ namespace {
 
 bool has_axis(const Shape& s) { return s.type == Shape::Type::capsule || s.type == Shape::Type::cylinder; }
 
-/// The point of box b (posed by X_WB) nearest p_W, and whether p_W is outside it.
-bool nearest_point_of_box(const Shape& b, const Pose& X_WB, const Vec3& p_W, Vec3& nearest_W) {
-  const Vec3 p_B = X_WB.R.transpose() * (p_W - X_WB.p);
-  const Vec3 clamped = p_B.cwiseMax(-b.half_extents).cwiseMin(b.half_extents);
-  nearest_W = X_WB.transform_point(clamped);
-  return clamped != p_B;
+/// The point of the core of s (posed by X_WS) nearest p_W, and whether p_W is outside the core:
+/// a clamp in the core's own coordinates (a box is a product of three intervals, a cylinder of
+/// a disc and an interval, a capsule's core is a segment, a sphere's its centre).
+bool nearest_point_of_core(const Shape& s, const Pose& X_WS, const Vec3& p_W, Vec3& nearest_W) {
+  const Vec3 p_S = X_WS.R.transpose() * (p_W - X_WS.p);
+  Vec3 q = p_S;
+  switch (s.type) {
+    case Shape::Type::sphere: q.setZero(); break;
+    case Shape::Type::capsule: q = Vec3(0.0, 0.0, std::clamp(p_S.z(), -s.half_length, s.half_length)); break;
+    case Shape::Type::cylinder: {
+      q.z() = std::clamp(p_S.z(), -s.half_length, s.half_length);
+      const double radial = std::hypot(p_S.x(), p_S.y());
+      if (radial > s.radius) {
+        q.x() = p_S.x() * (s.radius / radial);
+        q.y() = p_S.y() * (s.radius / radial);
+      }
+      break;
+    }
+    case Shape::Type::box: q = p_S.cwiseMax(-s.half_extents).cwiseMin(s.half_extents); break;
+    case Shape::Type::plane: return false;
+  }
+  nearest_W = X_WS.transform_point(q);
+  return q != p_S;
 }
 
 }  // namespace
@@ -58,6 +76,18 @@ Vec3 separating_axis(const Shape& a, const Pose& X_WA, const Shape& b, const Pos
   };
   const auto unit = [](const Vec3& axis) { return Vec3(axis.normalized()); };
   if (separates(hint)) return unit(hint);
+  // A sphere against anything: the direction from the other's nearest point to the sphere's
+  // centre is the normal, and the gap along it the distance. No other axis can do better.
+  if (a.type == Shape::Type::sphere || b.type == Shape::Type::sphere) {
+    const bool a_sphere = a.type == Shape::Type::sphere;
+    const Shape& other = a_sphere ? b : a;
+    const Pose& X_WO = a_sphere ? X_WB : X_WA;
+    const Vec3& centre = a_sphere ? X_WA.p : X_WB.p;
+    Vec3 nearest;
+    if (!nearest_point_of_core(other, X_WO, centre, nearest)) return Vec3::Zero();  // centre inside
+    const Vec3 axis = centre - nearest;
+    return separates(axis) ? unit(axis) : Vec3::Zero();
+  }
   const Vec3 centres = X_WB.p - X_WA.p;
   if (separates(centres)) return unit(centres);
   for (const auto* side : {&X_WA, &X_WB}) {
@@ -89,11 +119,11 @@ Vec3 separating_axis(const Shape& a, const Pose& X_WA, const Shape& b, const Pos
       if (separates(axis)) return unit(axis);
     }
   // A box against a shape whose centre is outside it: from the box's nearest point to that
-  // centre (the normal, for a sphere).
+  // centre (near the box's edges and corners).
   Vec3 nearest;
-  if (a.type == Shape::Type::box && nearest_point_of_box(a, X_WA, X_WB.p, nearest) && separates(X_WB.p - nearest))
+  if (a.type == Shape::Type::box && nearest_point_of_core(a, X_WA, X_WB.p, nearest) && separates(X_WB.p - nearest))
     return unit(X_WB.p - nearest);
-  if (b.type == Shape::Type::box && nearest_point_of_box(b, X_WB, X_WA.p, nearest) && separates(nearest - X_WA.p))
+  if (b.type == Shape::Type::box && nearest_point_of_core(b, X_WB, X_WA.p, nearest) && separates(nearest - X_WA.p))
     return unit(nearest - X_WA.p);
   return Vec3::Zero();
 }

@@ -54,7 +54,17 @@ void collide_with_plane(const Pose& X_WP, const Shape& b, const Pose& X_WB, std:
 void collide(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out) {
   if (a.type == Shape::Type::plane) return collide_with_plane(X_WA, b, X_WB, out);
   if (b.type == Shape::Type::plane) throw std::invalid_argument("collide: the plane must be the first shape");
-  const Proximity p = signed_distance(a, X_WA, b, X_WB);
+  // A sphere and a box in closed form (either way round: the normal flips, the midpoint stays);
+  // every other pair by GJK/EPA.
+  Proximity p;
+  if (a.type == Shape::Type::sphere && b.type == Shape::Type::box) {
+    p = sphere_box_distance(a, X_WA, b, X_WB);
+  } else if (a.type == Shape::Type::box && b.type == Shape::Type::sphere) {
+    p = sphere_box_distance(b, X_WB, a, X_WA);
+    p.normal_W = -p.normal_W;
+  } else {
+    p = signed_distance(a, X_WA, b, X_WB);
+  }
   if (p.distance < 0.0) out.push_back({0.5 * (p.point_A_W + p.point_B_W), p.normal_W, -p.distance});
 }
 

@@ -484,4 +484,40 @@ Proximity signed_distance(const Shape& a, const Pose& X_WA, const Shape& b, cons
   return out;
 }
 
+Proximity sphere_box_distance(const Shape& sphere, const Pose& X_WA, const Shape& box, const Pose& X_WB) {
+  const Vec3& e = box.half_extents;
+  const Vec3 c_B = X_WB.R.transpose() * (X_WA.p - X_WB.p);  // the sphere's centre, in the box's frame
+  const Vec3 nearest_B = c_B.cwiseMax(-e).cwiseMin(e);
+  Proximity out;
+  Vec3 normal_B;  // from A (the sphere) to B (the box)
+  if (nearest_B != c_B) {
+    // Outside: the clamp is the box's nearest point, and the distance runs along the line to it.
+    const Vec3 gap = nearest_B - c_B;
+    const double core_distance = gap.norm();
+    normal_B = gap / core_distance;
+    out.distance = core_distance - sphere.radius;
+    out.point_B_W = X_WB.transform_point(nearest_B);
+  } else {
+    // Inside: out through the nearest face (the first of equals, as any will do).
+    int axis = 0;
+    double depth = e.x() - std::abs(c_B.x());
+    for (int i = 1; i < 3; ++i)
+      if (e[i] - std::abs(c_B[i]) < depth) {
+        depth = e[i] - std::abs(c_B[i]);
+        axis = i;
+      }
+    const double side = c_B[axis] < 0.0 ? -1.0 : 1.0;
+    // The box moves along -normal to come free: the normal points into the face, from outside.
+    normal_B = Vec3::Zero();
+    normal_B[axis] = -side;
+    Vec3 on_face = c_B;
+    on_face[axis] = side * e[axis];
+    out.distance = -depth - sphere.radius;
+    out.point_B_W = X_WB.transform_point(on_face);
+  }
+  out.normal_W = X_WB.R * normal_B;
+  out.point_A_W = X_WA.p + sphere.radius * out.normal_W;
+  return out;
+}
+
 }  // namespace lwr::contact

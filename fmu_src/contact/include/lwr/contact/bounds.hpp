@@ -18,6 +18,9 @@
 // the point of a box nearest the other shape's centre (exact for a sphere at a box's edge or
 // corner). Against a plane the gap along its normal is the exact distance.
 //
+// For a sphere against any shape, the direction from the other shape's nearest point to the
+// sphere's centre (a clamp in that shape's coordinates) is the normal itself: one axis decides.
+//
 // A pair whose gap exceeds a margin along one of these axes cannot touch, and the narrow phase
 // (GJK/EPA, distance.hpp; the plane features of collide.hpp) need not run: with a margin larger
 // than the narrow phase's own error, skipping such pairs changes no result.

@@ -1,6 +1,7 @@
 // Contact points between two shapes: where they overlap, how deep, and along which normal.
 //
-// A convex pair gives at most one point, at the deepest overlap (signed_distance()). Against a
+// A convex pair gives at most one point, at the deepest overlap (signed_distance(), or for a
+// sphere and a box its closed form sphere_box_distance(), which agrees to rounding). Against a
 // plane a shape gives one point per feature below the plane (a sphere's lowest point, each
 // end of a capsule, each vertex of a box, three points on the rim of each cylinder cap), so
 // that a box or a cylinder lying on a plane is carried at several points and rests there

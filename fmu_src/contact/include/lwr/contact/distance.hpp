@@ -29,4 +29,9 @@ struct Proximity {
 /// Neither may be a plane (see plane_contacts.hpp for those).
 Proximity signed_distance(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB);
 
+/// The same for a sphere (A) and a box (B), in closed form: the box's point nearest the
+/// sphere's centre (a clamp in the box's frame) or, with the centre inside the box, the
+/// nearest face. What GJK/EPA find to their tolerance, at the cost of a few dozen operations.
+Proximity sphere_box_distance(const Shape& sphere, const Pose& X_WA, const Shape& box, const Pose& X_WB);
+
 }  // namespace lwr::contact
