@@ -1,6 +1,8 @@
 # Benchmarks: built with the project, run by hand or by the scripts that print their tables
 # (not by ctest). The peers they time beside ours (orocos-kdl, MuJoCo) are optional: without
 # one, its columns are left out and the configuration says which package would add them.
+find_package(mujoco QUIET)
+
 # The ContactWorld replayed on a recorded arm_on_table run: its cost per communication point
 # (plain programs, no Google Benchmark).
 if(TARGET ContactWorld_fmu AND TARGET lwr_fmu_test_support)
@@ -14,13 +16,44 @@ if(TARGET ContactWorld_fmu AND TARGET lwr_fmu_test_support)
   lwr_target_uses_fmu(bench_contact_world ContactWorld)
 endif()
 
+# The arm falling onto the table, ours (lwr-cosim on arm_on_table.ssd) beside MuJoCo on the same
+# scene: MuJoCo's model is written at build time from the project's URDF and scene, with the
+# joint friction and contact friction of arm_on_table.ssd.
+add_executable(make_mujoco_scene make_mujoco_scene.cpp)
+target_link_libraries(make_mujoco_scene PRIVATE lwr_contact)
+target_compile_options(make_mujoco_scene PRIVATE -Wall -Wextra)
+set(lwr_table_mjcf ${CMAKE_CURRENT_BINARY_DIR}/lwr_table.mjcf.xml)
+add_custom_command(OUTPUT ${lwr_table_mjcf}
+  COMMAND make_mujoco_scene ${PROJECT_SOURCE_DIR}/resources/scenes/lwr_table.xml
+          ${PROJECT_SOURCE_DIR}/resources/kuka_lwr4plus.urdf ${lwr_table_mjcf}
+          --damping 0.5 --frictionloss 0.3 --friction 0.5
+  DEPENDS make_mujoco_scene ${PROJECT_SOURCE_DIR}/resources/scenes/lwr_table.xml
+          ${PROJECT_SOURCE_DIR}/resources/kuka_lwr4plus.urdf
+  COMMENT "Writing the MuJoCo model of the arm_on_table scene"
+  VERBATIM)
+add_custom_target(lwr_table_mjcf DEPENDS ${lwr_table_mjcf})
+if(TARGET lwr_contact_world_replay AND TARGET lwr-cosim AND TARGET LwrArm_fmu AND TARGET lwr_scenarios)
+  add_executable(bench_contact bench_contact.cpp)
+  target_link_libraries(bench_contact PRIVATE lwr_contact_world_replay)
+  if(mujoco_FOUND)
+    target_link_libraries(bench_contact PRIVATE mujoco::mujoco)
+    target_compile_definitions(bench_contact PRIVATE LWR_HAVE_MUJOCO=1)
+  endif()
+  target_compile_options(bench_contact PRIVATE -Wall -Wextra)
+  target_compile_definitions(bench_contact PRIVATE
+    LWR_BENCH_MJCF="${lwr_table_mjcf}"
+    LWR_BENCH_COSIM="$<TARGET_FILE:lwr-cosim>"
+    LWR_BENCH_SSD="${CMAKE_BINARY_DIR}/scenarios/arm_on_table.ssd")
+  lwr_target_uses_fmu(bench_contact ContactWorld)
+  add_dependencies(bench_contact lwr_table_mjcf lwr-cosim lwr_scenarios LwrArm_fmu)
+endif()
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   lwr_missing_reference("" "Google Benchmark" libbenchmark-dev "the benchmarks (tests/bench)")
   return()
 endif()
 
-find_package(mujoco QUIET)
 set(peers)
 if(mujoco_FOUND)
   add_library(lwr_mujoco_reference STATIC mujoco_reference.cpp)

@@ -1,0 +1,420 @@
+// The arm falling onto the table, ours beside MuJoCo in one run: the default scenario
+// (resources/scenarios/arm_on_table.ssd: the KUKA LWR 4+ released at rest tilted -0.3 rad about
+// joint 2, no torque, joint damping 0.5 N.m.s/rad and Coulomb friction 0.3 N.m, Hertz contacts
+// with friction 0.5 against the table and the floor, 5 s) and MuJoCo on the same scene, written
+// at build time from the project's URDF and scene (make_mujoco_scene: the URDF's inertias,
+// damping 0.5 and friction loss 0.3 on every joint, the same shapes, obstacles and excluded
+// pairs, friction 0.5).
+//
+//   bench_contact [--repeats N] [--stop-time T] [--mjcf FILE] [--cosim EXE] [--ssd FILE]
+//                 [--fmu DIR] [--keep DIR] [--no-mujoco] [--no-ours]
+//
+// Prints Markdown tables:
+// 1. each run's CPU time (median of the repeats), real-time factor, us per step, deepest
+//    penetration into the table and the joint angles at the end: MuJoCo's Euler at 1 and 2 ms
+//    and implicit (and RK4) at 1 ms, with its default soft contacts (solref timeconst 0.02 s)
+//    and with the time constant at twice the step (the smallest MuJoCo allows); ours through
+//    the lwr-cosim executable, CPU time of the child process (wait4), the penetration and joint
+//    angles read from its result CSV; and the in-process run through the master library
+//    (run_ours_in_process below: not yet written).
+// 2. the cost of contact per step at rest: MuJoCo's step resting on the table with contacts on
+//    and off, its collision detection (mj_collision) and its constraint stages (making them and
+//    solving them, each timed by calling it again and again on the state at rest);
+//    the ContactWorld's cost per call (fmi2SetReal of the poses and twists, fmi2GetReal of the
+//    wrenches) resting and in free flight, replayed from our run's CSV (contact_world_replay).
+//
+// CPU times are this thread's (MuJoCo, the replay) or the child's (lwr-cosim): on a shared
+// machine wall time also counts the waits for a core. Medians of the repeats.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#if LWR_HAVE_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
+
+#include "contact_world_replay.hpp"
+
+namespace {
+
+using lwr::bench::median;
+using lwr::bench::thread_seconds;
+
+struct Options {
+  int repeats = 5;
+  double stop_time = 5.0;
+  std::string mjcf = LWR_BENCH_MJCF;
+  std::string cosim = LWR_BENCH_COSIM;
+  std::string ssd = LWR_BENCH_SSD;
+  std::string fmu = LWR_FMU_DIR_ContactWorld;
+  std::string keep;  ///< folder for our result CSV (else a temporary one, removed)
+  bool mujoco = true, ours = true;
+};
+
+/// One simulated run of the scenario, as a row of the first table.
+struct Run {
+  std::string who, method, contacts;
+  double step = 0.0;  ///< [s]; 0 when the step varies
+  std::vector<double> cpu_seconds;  ///< per repeat
+  long steps = 0;
+  double deepest = 0.0;  ///< deepest penetration [m]
+  std::array<double, 7> q_end{};
+  std::string note;
+};
+
+void print_runs(const std::vector<Run>& runs, double stop_time) {
+  std::printf("| run | method | contacts | step [ms] | CPU [s] | real-time factor | us per step | deepest penetration [mm] | q at %g s [rad] |\n",
+              stop_time);
+  std::printf("| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | --- |\n");
+  for (const Run& r : runs) {
+    if (r.cpu_seconds.empty()) {
+      std::printf("| %s | %s | %s | | | | | | %s |\n", r.who.c_str(), r.method.c_str(), r.contacts.c_str(), r.note.c_str());
+      continue;
+    }
+    const double cpu = median(r.cpu_seconds);
+    std::string q;
+    for (double x : r.q_end) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%s%.4f", q.empty() ? "" : " ", x);
+      q += b;
+    }
+    std::printf("| %s | %s | %s | %g | %.3f | %.1f | %.2f | %.2f | %s |\n", r.who.c_str(), r.method.c_str(), r.contacts.c_str(),
+                1e3 * r.step, cpu, stop_time / cpu, 1e6 * cpu / r.steps, 1e3 * r.deepest, q.c_str());
+  }
+}
+
+// ---- MuJoCo ----
+
+#if LWR_HAVE_MUJOCO
+
+struct MujocoModel {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  int table = -1;  ///< the table's geom
+  explicit MujocoModel(const std::string& path) {
+    char error[1000] = "";
+    m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+    if (!m) throw std::runtime_error("MuJoCo cannot load " + path + ": " + error);
+    d = mj_makeData(m);
+    table = mj_name2id(m, mjOBJ_GEOM, "table/0");
+    if (m->nq != 7 || table < 0) throw std::runtime_error(path + ": not the arm_on_table scene (7 joints and a table)");
+  }
+  ~MujocoModel() {
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  }
+  MujocoModel(const MujocoModel&) = delete;
+  MujocoModel& operator=(const MujocoModel&) = delete;
+
+  /// Integrator, step [s] and contact time constant [s] (0: the model's, MuJoCo's default).
+  void configure(int integrator, double h, double timeconst) {
+    m->opt.integrator = integrator;
+    m->opt.timestep = h;
+    for (int g = 0; g < m->ngeom; ++g) m->geom_solref[mjNREF * g] = timeconst > 0.0 ? timeconst : 0.02;
+    m->opt.disableflags = 0;
+  }
+  /// The scenario's start: q2 = -0.3 rad, at rest, no torque.
+  void start() {
+    mj_resetData(m, d);
+    d->qpos[1] = -0.3;
+    mj_forward(m, d);
+  }
+  /// Deepest penetration into the table among the present contacts [m].
+  double table_depth() const {
+    double deepest = 0.0;
+    for (int i = 0; i < d->ncon; ++i)
+      if (d->contact[i].geom1 == table || d->contact[i].geom2 == table) deepest = std::max(deepest, -d->contact[i].dist);
+    return deepest;
+  }
+};
+
+Run mujoco_run(MujocoModel& mj, const char* method, int integrator, double h, double timeconst, const Options& o) {
+  Run r;
+  r.who = "MuJoCo 2.2.2";
+  r.method = method;
+  r.step = h;
+  char contacts[64];
+  if (timeconst > 0.0) std::snprintf(contacts, sizeof contacts, "soft, timeconst %g ms", 1e3 * timeconst);
+  else std::snprintf(contacts, sizeof contacts, "soft, default (timeconst 20 ms)");
+  r.contacts = contacts;
+  mj.configure(integrator, h, timeconst);
+  r.steps = std::lround(o.stop_time / h);
+  // The first run records the penetration (the contacts of each step's start state, which is
+  // what mj_step finds them in) and is not timed; the others are timed and record nothing.
+  for (int repeat = 0; repeat <= o.repeats; ++repeat) {
+    mj.start();
+    if (repeat == 0) {
+      for (long i = 0; i < r.steps; ++i) {
+        mj_step(mj.m, mj.d);
+        r.deepest = std::max(r.deepest, mj.table_depth());
+      }
+      for (int j = 0; j < 7; ++j) r.q_end[j] = mj.d->qpos[j];
+      continue;
+    }
+    const double t0 = thread_seconds();
+    for (long i = 0; i < r.steps; ++i) mj_step(mj.m, mj.d);
+    r.cpu_seconds.push_back(thread_seconds() - t0);
+  }
+  return r;
+}
+
+struct RestingCost {
+  /// [s], CPU, median: a whole step with contacts and without; its stages, each called again on
+  /// the same state: collision detection (mj_collision), making the constraints (contacts,
+  /// friction loss, limits: mj_makeConstraint, mj_projectConstraint, mj_referenceConstraint)
+  /// and solving them (mj_fwdConstraint, warm-started as in the step).
+  double step_with_contacts = 0.0, step_without_contacts = 0.0, collision = 0.0, make = 0.0, solve = 0.0;
+  double contacts = 0.0;  ///< at rest
+};
+
+/// MuJoCo's default step (Euler, 1 ms, default contacts) resting on the table, from the state
+/// at the end of the scenario.
+RestingCost mujoco_resting(MujocoModel& mj, const Options& o) {
+  mj.configure(mjINT_EULER, 1e-3, 0.0);
+  mj.start();
+  const long steps = std::lround(o.stop_time / 1e-3);
+  for (long i = 0; i < steps; ++i) mj_step(mj.m, mj.d);
+  std::vector<double> qpos(mj.d->qpos, mj.d->qpos + mj.m->nq), qvel(mj.d->qvel, mj.d->qvel + mj.m->nv),
+      warm(mj.d->qacc_warmstart, mj.d->qacc_warmstart + mj.m->nv);
+  const auto restore = [&] {
+    std::copy(qpos.begin(), qpos.end(), mj.d->qpos);
+    std::copy(qvel.begin(), qvel.end(), mj.d->qvel);
+    std::copy(warm.begin(), warm.end(), mj.d->qacc_warmstart);
+    mj_forward(mj.m, mj.d);
+  };
+  RestingCost c;
+  constexpr int kSteps = 1000;  // 1 s more at rest
+  std::vector<double> on, off, collision, make, solve;
+  for (int repeat = 0; repeat < o.repeats; ++repeat) {
+    restore();
+    c.contacts = mj.d->ncon;
+    double t0 = thread_seconds();
+    for (int i = 0; i < kSteps; ++i) mj_step(mj.m, mj.d);
+    on.push_back((thread_seconds() - t0) / kSteps);
+    // The stages, again and again on the state at rest (each leaves its inputs as they were).
+    restore();
+    t0 = thread_seconds();
+    for (int i = 0; i < kSteps; ++i) mj_collision(mj.m, mj.d);
+    collision.push_back((thread_seconds() - t0) / kSteps);
+    t0 = thread_seconds();
+    for (int i = 0; i < kSteps; ++i) {
+      mj_makeConstraint(mj.m, mj.d);
+      mj_projectConstraint(mj.m, mj.d);
+      mj_referenceConstraint(mj.m, mj.d);
+    }
+    make.push_back((thread_seconds() - t0) / kSteps);
+    t0 = thread_seconds();
+    for (int i = 0; i < kSteps; ++i) mj_fwdConstraint(mj.m, mj.d);
+    solve.push_back((thread_seconds() - t0) / kSteps);
+    mj.m->opt.disableflags = mjDSBL_CONTACT;
+    restore();
+    t0 = thread_seconds();
+    for (int i = 0; i < kSteps; ++i) mj_step(mj.m, mj.d);
+    off.push_back((thread_seconds() - t0) / kSteps);
+    mj.m->opt.disableflags = 0;
+  }
+  c.step_with_contacts = median(on);
+  c.step_without_contacts = median(off);
+  c.collision = median(collision);
+  c.make = median(make);
+  c.solve = median(solve);
+  return c;
+}
+
+#endif  // LWR_HAVE_MUJOCO
+
+// ---- ours ----
+
+/// lwr-cosim run SSD --output-file CSV as a child process; its CPU time (user + system) [s].
+double run_cosim(const Options& o, const std::string& csv) {
+  // Its progress and summary go to a log beside the result: the table is the output here.
+  const std::string log = csv + ".log";
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    if (FILE* f = std::fopen(log.c_str(), "w")) dup2(fileno(f), STDERR_FILENO);
+    const char* argv[] = {o.cosim.c_str(), "run", o.ssd.c_str(), "--stop-time", nullptr, "--output-file", csv.c_str(), nullptr};
+    const std::string stop = std::to_string(o.stop_time);
+    argv[4] = stop.c_str();
+    execv(o.cosim.c_str(), const_cast<char* const*>(argv));
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  if (wait4(pid, &status, 0, &usage) != pid) throw std::runtime_error(std::string("wait4: ") + std::strerror(errno));
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::string text;
+    if (FILE* f = std::fopen(log.c_str(), "r")) {
+      char buffer[4096];
+      text.assign(buffer, std::fread(buffer, 1, sizeof buffer, f));
+      std::fclose(f);
+    }
+    throw std::runtime_error(o.cosim + " run " + o.ssd + " failed (exit status " +
+                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "):\n" + text);
+  }
+  const auto seconds = [](const timeval& t) { return t.tv_sec + 1e-6 * t.tv_usec; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+/// The scenario in this process through the master library, without the result CSV: the
+/// master's share of the cost (lwr-cosim minus this) and the FMUs' alone.
+///
+/// TODO(issue 14, lead): run arm_on_table.ssd through the master library here (the same
+/// system, algorithm and step as `lwr-cosim run`, no observer writing a file), timing this
+/// thread's CPU, and fill the Run as run_ours does (steps, deepest penetration, q at the end
+/// from the ContactWorld's and the arm's outputs at the last step). Until then it returns
+/// nothing and the table says so.
+std::optional<Run> run_ours_in_process(const Options&) { return std::nullopt; }
+
+struct Ours {
+  Run run;
+  lwr::bench::ReplayResult flight, resting;
+};
+
+Ours run_ours(const Options& o) {
+  namespace fs = std::filesystem;
+  std::string folder = o.keep;
+  bool temporary = false;
+  if (folder.empty()) {
+    std::string pattern = (fs::temp_directory_path() / "lwr_bench_contact_XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+    folder = pattern;
+    temporary = true;
+  }
+  const std::string csv = (fs::path(folder) / "arm_on_table.csv").string();
+  Ours ours;
+  Run& r = ours.run;
+  r.who = "ours, lwr-cosim";
+  r.method = "LwrArm + ContactWorld (arm_on_table.ssd as shipped)";
+  r.contacts = "Hunt-Crossley, k 1e8";
+  try {
+    for (int repeat = 0; repeat < std::max(1, o.repeats / 2); ++repeat) r.cpu_seconds.push_back(run_cosim(o, csv));
+    const lwr::bench::ContactTrajectory t = lwr::bench::read_contact_trajectory(csv);
+    r.steps = static_cast<long>(t.time.size()) - 1;
+    r.step = r.steps > 0 ? (t.time.back() - t.time.front()) / r.steps : 0.0;
+    r.deepest = *std::max_element(t.max_penetration.begin(), t.max_penetration.end());
+    r.q_end = t.q.back();
+    // The ContactWorld alone, replayed on this run (free flight before the first impact at
+    // 0.48 s, and the last half second at rest).
+    const double end = t.time.back();
+    ours.flight = lwr::bench::replay_contact_world(o.fmu, t, lwr::bench::row_at(t, 0.0), lwr::bench::row_at(t, 0.45), o.repeats);
+    ours.resting = lwr::bench::replay_contact_world(o.fmu, t, lwr::bench::row_at(t, end - 0.5), t.time.size(), o.repeats);
+  } catch (...) {
+    if (temporary) fs::remove_all(folder);
+    throw;
+  }
+  if (temporary) fs::remove_all(folder);
+  return ours;
+}
+
+[[noreturn]] void usage() {
+  std::fprintf(stderr,
+               "usage: bench_contact [--repeats N] [--stop-time T] [--mjcf FILE] [--cosim EXE] [--ssd FILE] [--fmu DIR]\n"
+               "                     [--keep DIR] [--no-mujoco] [--no-ours]\n");
+  std::exit(2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage();
+      return argv[++i];
+    };
+    if (a == "--repeats") o.repeats = std::atoi(value().c_str());
+    else if (a == "--stop-time") o.stop_time = std::atof(value().c_str());
+    else if (a == "--mjcf") o.mjcf = value();
+    else if (a == "--cosim") o.cosim = value();
+    else if (a == "--ssd") o.ssd = value();
+    else if (a == "--fmu") o.fmu = value();
+    else if (a == "--keep") o.keep = value();
+    else if (a == "--no-mujoco") o.mujoco = false;
+    else if (a == "--no-ours") o.ours = false;
+    else usage();
+  }
+  if (o.repeats < 1 || !(o.stop_time > 0.55)) {
+    std::fprintf(stderr, "bench_contact: --repeats must be >= 1 and --stop-time > 0.55 s (the free flight and a rest)\n");
+    return 2;
+  }
+  try {
+    std::vector<Run> runs;
+    std::optional<Ours> ours;
+    if (o.ours) {
+      ours = run_ours(o);
+      runs.push_back(ours->run);
+      if (std::optional<Run> in_process = run_ours_in_process(o)) {
+        runs.push_back(*in_process);
+      } else {
+        Run pending;
+        pending.who = "ours, in process";
+        pending.method = "the master library, no result file";
+        pending.note = "not measured yet (run_ours_in_process)";
+        runs.push_back(pending);
+      }
+    }
+#if LWR_HAVE_MUJOCO
+    std::optional<RestingCost> resting;
+    if (o.mujoco) {
+      MujocoModel mj(o.mjcf);
+      runs.push_back(mujoco_run(mj, "Euler", mjINT_EULER, 1e-3, 0.0, o));
+      runs.push_back(mujoco_run(mj, "Euler", mjINT_EULER, 2e-3, 0.0, o));
+      runs.push_back(mujoco_run(mj, "implicit", mjINT_IMPLICIT, 1e-3, 0.0, o));
+      runs.push_back(mujoco_run(mj, "RK4", mjINT_RK4, 1e-3, 0.0, o));
+      runs.push_back(mujoco_run(mj, "Euler", mjINT_EULER, 1e-3, 2e-3, o));
+      runs.push_back(mujoco_run(mj, "Euler", mjINT_EULER, 2e-3, 4e-3, o));
+      runs.push_back(mujoco_run(mj, "implicit", mjINT_IMPLICIT, 1e-3, 2e-3, o));
+      resting = mujoco_resting(mj, o);
+    }
+#else
+    if (o.mujoco) std::fprintf(stderr, "bench_contact: built without MuJoCo (libmujoco-dev): its rows are left out\n");
+#endif
+    std::printf("The arm falling onto the table, %g s (CPU time: median of %d repeats; ours: of %d)\n\n", o.stop_time, o.repeats,
+                std::max(1, o.repeats / 2));
+    print_runs(runs, o.stop_time);
+
+    std::printf("\nThe cost of contact per step at rest (CPU time per call or step, median of %d repeats)\n\n", o.repeats);
+    std::printf("| what | contacts | us |\n| --- | ---: | ---: |\n");
+#if LWR_HAVE_MUJOCO
+    if (resting) {
+      const RestingCost& c = *resting;
+      std::printf("| MuJoCo Euler 1 ms: one step resting on the table | %.0f | %.2f |\n", c.contacts, 1e6 * c.step_with_contacts);
+      std::printf("| MuJoCo: the same step with contacts off | 0 | %.2f |\n", 1e6 * c.step_without_contacts);
+      std::printf("| MuJoCo: collision detection (mj_collision) | %.0f | %.2f |\n", c.contacts, 1e6 * c.collision);
+      std::printf("| MuJoCo: what contacts add to a step (on minus off) | %.0f | %.2f |\n", c.contacts,
+                  1e6 * (c.step_with_contacts - c.step_without_contacts));
+      std::printf("| MuJoCo: making the constraints (contacts, friction loss, limits) | %.0f | %.2f |\n", c.contacts, 1e6 * c.make);
+      std::printf("| MuJoCo: solving them (mj_fwdConstraint) | %.0f | %.2f |\n", c.contacts, 1e6 * c.solve);
+    }
+#endif
+    if (ours) {
+      std::printf("| ours: ContactWorld, one call resting (fmi2SetReal of 91 poses and twists, fmi2GetReal of 42 wrenches) | %.1f | %.2f |\n",
+                  ours->resting.mean_contacts, 1e6 * ours->resting.seconds_per_call);
+      std::printf("| ours: ContactWorld, one call in free flight | %.1f | %.2f |\n", ours->flight.mean_contacts,
+                  1e6 * ours->flight.seconds_per_call);
+      if (ours->resting.rows_differing + ours->flight.rows_differing > 0)
+        std::printf("\n(the replayed ContactWorld differs from the one that ran: %zu rows, up to %.3g N)\n",
+                    ours->resting.rows_differing + ours->flight.rows_differing,
+                    std::max(ours->resting.max_wrench_difference, ours->flight.max_wrench_difference));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_contact: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
