@@ -36,8 +36,10 @@ if(TARGET lwr_contact_world_replay AND TARGET lwr-cosim AND TARGET LwrArm_fmu AN
   add_executable(bench_contact bench_contact.cpp)
   target_link_libraries(bench_contact PRIVATE lwr_contact_world_replay)
   if(mujoco_FOUND)
-    target_link_libraries(bench_contact PRIVATE mujoco::mujoco)
-    target_compile_definitions(bench_contact PRIVATE LWR_HAVE_MUJOCO=1)
+    target_link_libraries(bench_contact PRIVATE mujoco::mujoco lwr_contact)
+    target_compile_definitions(bench_contact PRIVATE LWR_HAVE_MUJOCO=1
+      LWR_BENCH_URDF="${PROJECT_SOURCE_DIR}/resources/kuka_lwr4plus.urdf"
+      LWR_BENCH_SCENE="${PROJECT_SOURCE_DIR}/resources/scenes/lwr_table.xml")
   endif()
   target_compile_options(bench_contact PRIVATE -Wall -Wextra)
   target_compile_definitions(bench_contact PRIVATE

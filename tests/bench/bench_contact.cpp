@@ -44,6 +44,13 @@
 
 #if LWR_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
+
+#include <random>
+
+#include "lwr/contact/scene.hpp"
+#include "lwr/physics/chain.hpp"
+#include "lwr/physics/dynamics.hpp"
+#include "lwr/physics/robot_description.hpp"
 #endif
 
 #include "contact_world_replay.hpp"
@@ -169,6 +176,57 @@ Run mujoco_run(MujocoModel& mj, const char* method, int integrator, double h, do
     r.cpu_seconds.push_back(thread_seconds() - t0);
   }
   return r;
+}
+
+/// MuJoCo's model against ours, at random states: the joint accelerations of the rigid body
+/// with joint damping (MuJoCo with contacts, friction loss and limits off; ours aba with the
+/// damping torque), and the world poses of the collision shapes (MuJoCo's geoms against the
+/// scene's shapes on our chain's CoM frames).
+struct ModelCheck {
+  double qacc = 0.0;      ///< largest difference [rad/s^2]
+  double position = 0.0;  ///< [m]
+  double rotation = 0.0;  ///< largest |R_mujoco - R_ours| element
+  int states = 0;
+};
+
+ModelCheck check_model(MujocoModel& mj, double damping) {
+  namespace physics = lwr::physics;
+  const physics::RobotDescription urdf = physics::read_urdf(LWR_BENCH_URDF);
+  const physics::SerialChain chain = physics::SerialChain::from_description(urdf);
+  const lwr::contact::Scene scene = lwr::contact::read_scene(LWR_BENCH_SCENE, chain.dof());
+  physics::Workspace ws(chain);
+  mj.configure(mjINT_EULER, 1e-3, 0.0);
+  mj.m->opt.disableflags = mjDSBL_CONTACT | mjDSBL_FRICTIONLOSS | mjDSBL_LIMIT;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-2.0, 2.0), rate(-2.0, 2.0);
+  ModelCheck c;
+  const int n = chain.dof();
+  physics::VectorX q(n), qd(n), tau(n), qdd(n);
+  for (; c.states < 20; ++c.states) {
+    for (int j = 0; j < n; ++j) {
+      q[j] = mj.d->qpos[j] = angle(rng);
+      qd[j] = mj.d->qvel[j] = rate(rng);
+      tau[j] = -damping * qd[j];
+    }
+    mj_forward(mj.m, mj.d);
+    physics::aba(chain, ws, q, qd, tau, nullptr, qdd);
+    for (int j = 0; j < n; ++j) c.qacc = std::max(c.qacc, std::abs(mj.d->qacc[j] - qdd[j]));
+    physics::forward_kinematics(chain, ws, q, qd);
+    for (const lwr::contact::SceneBody& b : scene.bodies) {
+      const physics::Pose X_WC = physics::com_pose(chain, ws, b.index - 1);
+      for (std::size_t k = 0; k < b.shapes.size(); ++k) {
+        const int g = mj_name2id(mj.m, mjOBJ_GEOM, (b.name + "/" + std::to_string(k)).c_str());
+        if (g < 0) throw std::runtime_error("the MuJoCo model has no geom " + b.name + "/" + std::to_string(k));
+        const physics::Pose X_WS = X_WC * b.shapes[k].X_FS;
+        for (int i = 0; i < 3; ++i) {
+          c.position = std::max(c.position, std::abs(mj.d->geom_xpos[3 * g + i] - X_WS.p[i]));
+          for (int j = 0; j < 3; ++j) c.rotation = std::max(c.rotation, std::abs(mj.d->geom_xmat[9 * g + 3 * i + j] - X_WS.R(i, j)));
+        }
+      }
+    }
+  }
+  mj.m->opt.disableflags = 0;
+  return c;
 }
 
 struct RestingCost {
@@ -309,9 +367,11 @@ Ours run_ours(const Options& o) {
     r.q_end = t.q.back();
     // The ContactWorld alone, replayed on this run (free flight before the first impact at
     // 0.48 s, and the last half second at rest).
+    // A repeat is some 20 ms: three times as many as for the runs, against the noise.
     const double end = t.time.back();
-    ours.flight = lwr::bench::replay_contact_world(o.fmu, t, lwr::bench::row_at(t, 0.0), lwr::bench::row_at(t, 0.45), o.repeats);
-    ours.resting = lwr::bench::replay_contact_world(o.fmu, t, lwr::bench::row_at(t, end - 0.5), t.time.size(), o.repeats);
+    const int replays = 3 * o.repeats;
+    ours.flight = lwr::bench::replay_contact_world(o.fmu, t, lwr::bench::row_at(t, 0.0), lwr::bench::row_at(t, 0.45), replays);
+    ours.resting = lwr::bench::replay_contact_world(o.fmu, t, lwr::bench::row_at(t, end - 0.5), t.time.size(), replays);
   } catch (...) {
     if (temporary) fs::remove_all(folder);
     throw;
@@ -370,8 +430,10 @@ int main(int argc, char** argv) {
     }
 #if LWR_HAVE_MUJOCO
     std::optional<RestingCost> resting;
+    std::optional<ModelCheck> model_check;
     if (o.mujoco) {
       MujocoModel mj(o.mjcf);
+      model_check = check_model(mj, 0.5);  // arm_on_table.ssd's damping, as make_mujoco_scene was given
       runs.push_back(mujoco_run(mj, "Euler", mjINT_EULER, 1e-3, 0.0, o));
       runs.push_back(mujoco_run(mj, "Euler", mjINT_EULER, 2e-3, 0.0, o));
       runs.push_back(mujoco_run(mj, "implicit", mjINT_IMPLICIT, 1e-3, 0.0, o));
@@ -387,8 +449,15 @@ int main(int argc, char** argv) {
     std::printf("The arm falling onto the table, %g s (CPU time: median of %d repeats; ours: of %d)\n\n", o.stop_time, o.repeats,
                 std::max(1, o.repeats / 2));
     print_runs(runs, o.stop_time);
+#if LWR_HAVE_MUJOCO
+    if (model_check)
+      std::printf("\nMuJoCo's model against ours at %d random states: joint accelerations (rigid body and damping) agree to "
+                  "%.2g rad/s^2, the collision shapes' positions to %.2g m and rotations to %.2g.\n",
+                  model_check->states, model_check->qacc, model_check->position, model_check->rotation);
+#endif
 
-    std::printf("\nThe cost of contact per step at rest (CPU time per call or step, median of %d repeats)\n\n", o.repeats);
+    std::printf("\nThe cost of contact per step at rest (CPU time per call or step, median of %d repeats; the ContactWorld's of %d)\n\n",
+                o.repeats, 3 * o.repeats);
     std::printf("| what | contacts | us |\n| --- | ---: | ---: |\n");
 #if LWR_HAVE_MUJOCO
     if (resting) {
