@@ -373,6 +373,25 @@ TEST(World, BodiesThatDidNotMoveKeepTheirPoints) {
   EXPECT_GT(touching, 30);
 }
 
+// A robot link without collision shapes is a body without shapes: it forms no pair, whatever
+// comes before or after it (a Scene is plain data, built here by hand).
+TEST(World, BodiesWithoutShapesFormNoPairs) {
+  Scene scene;
+  scene.body_slots = 3;
+  scene.bodies.push_back({1, "two_balls", {{Shape::sphere(0.1), Pose::Identity()}, {Shape::sphere(0.1), Pose{Mat3::Identity(), Vec3(0.3, 0, 0)}}}});
+  scene.bodies.push_back({2, "bare", {}});
+  scene.bodies.push_back({3, "ball", {{Shape::sphere(0.1), Pose::Identity()}}});
+  World w(scene);
+  EXPECT_EQ(w.pair_count(), 2u);
+  std::vector<BodyMotion> m{resting_at(Vec3::Zero()), resting_at(Vec3(5, 5, 5)), resting_at(Vec3(0.45, 0, 0))};
+  w.evaluate(m, linear_law());
+  ASSERT_EQ(w.contacts().size(), 1u);  // the second ball of body 1 and body 3's
+  EXPECT_EQ(w.contacts()[0].body_a, 1);
+  EXPECT_EQ(w.contacts()[0].body_b, 3);
+  EXPECT_NEAR(w.contacts()[0].point.depth, 0.05, 1e-15);
+  EXPECT_EQ(w.bodies()[1].contacts, 0);
+}
+
 TEST(World, RefusesAWrongNumberOfMotions) {
   World w = world_of(R"(<scene><body index="1" name="a"><sphere radius="0.1"/></body></scene>)");
   EXPECT_THROW(w.evaluate(std::vector<BodyMotion>(2), linear_law()), std::invalid_argument);

@@ -68,25 +68,24 @@ World::World(Scene scene) : scene_(std::move(scene)) {
 
   // Every pair of shapes that may touch, decided once: obstacles against bodies, then bodies
   // against bodies of higher index. A is the obstacle or the lower body; normals point A -> B.
-  const auto add_group = [&](int body_a, int obstacle_a, int body_b, std::size_t first_a, std::size_t count_a) {
-    for (std::size_t sa = first_a; sa < first_a + count_a; ++sa) {
-      Group g{body_a, obstacle_a, body_b, pairs_.size(), pairs_.size()};
+  // Two bodies form one group; an obstacle forms one per shape (its bounds are the shape's).
+  const auto add_group = [&](int body_a, int obstacle_a, int body_b, std::size_t first_a, std::size_t end_a) {
+    Group g{body_a, obstacle_a, body_b, pairs_.size(), pairs_.size()};
+    for (std::size_t sa = first_a; sa < end_a; ++sa)
       for (std::size_t sb = first_shape_[body_b - 1]; sb < first_shape_[body_b]; ++sb) pairs_.push_back({sa, sb});
-      g.end_pair = pairs_.size();
-      // Two bodies form one group; an obstacle forms one per shape.
-      if (body_a != 0 && sa > first_a) groups_.back().end_pair = g.end_pair;
-      else if (g.end_pair > g.first_pair) groups_.push_back(g);
-    }
+    g.end_pair = pairs_.size();
+    if (g.end_pair > g.first_pair) groups_.push_back(g);
   };
   for (const SceneBody& b : scene_.bodies)
     for (std::size_t o = 0; o < scene_.obstacles.size(); ++o) {
       if (scene_.ignored_obstacle_pairs.count({b.index, o})) continue;
-      add_group(0, static_cast<int>(o), b.index, first_obstacle_shape[o], scene_.obstacles[o].shapes.size());
+      for (std::size_t sa = 0; sa < scene_.obstacles[o].shapes.size(); ++sa)
+        add_group(0, static_cast<int>(o), b.index, first_obstacle_shape[o] + sa, first_obstacle_shape[o] + sa + 1);
     }
   for (const SceneBody& a : scene_.bodies)
     for (const SceneBody& b : scene_.bodies) {
       if (b.index <= a.index || scene_.ignored_body_pairs.count({a.index, b.index})) continue;
-      add_group(a.index, -1, b.index, first_shape_[a.index - 1], a.shapes.size());
+      add_group(a.index, -1, b.index, first_shape_[a.index - 1], first_shape_[a.index]);
     }
   // Room for every pair's points, so that an evaluation allocates nothing.
   std::size_t points = 0;
