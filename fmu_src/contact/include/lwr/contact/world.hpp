@@ -8,10 +8,12 @@
 // Obstacles do not move. Pairs skipped: obstacle-obstacle, and the scene's ignored pairs
 // (adjacent robot links among them).
 //
-// The cost of an evaluation is what can touch: a pair runs its narrow phase (GJK/EPA, or the
-// plane features) only when its bounds do not keep it apart: bounding spheres first, then the
-// closed-form gaps of bounds.hpp, starting from the axis that separated the pair the last time.
-// A body whose pose is bit for bit the last call's keeps its shapes' world poses, and a pair of
+// The cost of an evaluation is what can touch: a pair runs its narrow phase (GJK/EPA, the
+// sphere-box closed form, or the plane features) only when its bounds do not keep it apart:
+// first a body's bounding sphere against an obstacle shape or another body's sphere (for all
+// their pairs at once), then each pair's bounding spheres and the closed-form gaps of
+// bounds.hpp, starting from the axis that separated the pair the last time (a pair that
+// touched at the last call goes straight to the narrow phase). A body whose pose is bit for bit the last call's keeps its shapes' world poses, and a pair of
 // two such bodies (or of such a body and an obstacle) keeps its contact points; only the forces,
 // which depend on the twists and the law, are computed again. Neither shortcut changes a result:
 // the pairs skipped are more than a micrometre apart, far beyond the narrow phase's error, and
