@@ -213,16 +213,6 @@ class Instance {
   void index_variables();
   const Variable* find_variable(fmi2ValueReference vr) const;
 
-  /// Per variable (in table order), fixed once the table is declared: the bounds fmi2SetReal
-  /// checks (the variable's own or its declared type's), so that a set looks nothing up by name.
-  std::vector<std::optional<double>> real_min_, real_max_;
-  /// Variable index by value reference, when the references are dense enough (else empty and
-  /// the table's binary search is used).
-  std::vector<std::uint32_t> index_of_vr_;
-  static constexpr std::uint32_t kNoVariable = 0xffffffffu;
-  void index_variables();
-  const Variable* find_variable(fmi2ValueReference vr) const;
-
   std::vector<const Variable*> resolved_;    ///< scratch of the current get/set call
   std::vector<std::string> string_values_;  ///< what the last fmi2GetString returned
   std::vector<std::unique_ptr<Snapshot>> snapshots_;
