@@ -1,0 +1,1 @@
+"""lwr_sweep: parameter sweeps and Monte-Carlo studies of lwr-cosim systems on Dask distributed."""

@@ -1,0 +1,223 @@
+"""The runs of a study on Dask distributed: a LocalCluster on this machine, or any running
+cluster by its scheduler's address.
+
+The sweep's files travel in a worker plugin (worker.RunFiles), which the scheduler hands to
+every worker, also to one that joins later; each run is one small task, worker.run_variant,
+with the run's index and values. Tasks are kept a few per worker thread ahead (a study of a
+million runs does not sit in the scheduler at once) and their records are written to the
+output folder as they come in, so that an interrupted sweep keeps every finished run.
+
+What Dask does for us: a task whose worker dies is given to another worker (up to
+distributed.scheduler.allowed-failures times, then it is a failed run, KilledWorker); a task
+that raises is retried once elsewhere (the run itself failing is not an exception: the record
+says so). What we do: a run that fails is reported with its values and lwr-cosim's message and
+the sweep goes on; Ctrl-C or SIGTERM cancels what is queued and stops what runs (the plugin's
+teardown kills its lwr-cosim processes), and the table keeps what was finished.
+"""
+
+import hashlib
+import json
+import os
+import signal
+import sys
+import threading
+import time
+import uuid
+
+from . import worker as worker_module
+from .errors import SweepError
+from .output import Output
+from .progress import Progress
+
+# Tasks in flight per worker thread: enough that no thread waits for the client.
+TASKS_AHEAD_PER_THREAD = 4
+MIN_TASKS_IN_FLIGHT = 64
+# How often a run that a worker's shutdown stopped is given to the cluster again.
+MAX_REQUEUES = 3
+
+
+class Interrupted(Exception):
+    pass
+
+
+def fingerprint(files, config):
+    """SHA-256 of everything that decides a run's result (not of what is kept of it)."""
+    h = hashlib.sha256()
+    for relative in sorted(files):
+        h.update(relative.encode() + b"\0" + hashlib.sha256(files[relative][0]).digest())
+    decisive = {k: config[k] for k in ("command", "options", "system_text", "input", "fmu_paths", "system")}
+    h.update(json.dumps(decisive, sort_keys=True).encode())
+    return h.hexdigest()
+
+
+def connect(scheduler, workers, log):
+    """(client, cluster or None). A LocalCluster of `workers` processes of one thread each
+    (default: the cores), or a client of the running cluster at `scheduler`."""
+    import logging
+    from distributed import Client, LocalCluster
+
+    if scheduler:
+        try:
+            client = Client(scheduler, timeout="20s")
+        except (OSError, TimeoutError) as error:
+            raise SweepError("cannot reach the Dask scheduler at %s: %s" % (scheduler, error)) from None
+        return client, None
+    n = workers or os.cpu_count() or 1
+    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                           silence_logs=logging.ERROR)
+    log("sweep: a local Dask cluster of %d worker%s" % (n, "" if n == 1 else "s"))
+    return Client(cluster), cluster
+
+
+def run_sweep(target, study, keep, options, lwr_cosim, input_file, output_dir, scheduler=None, workers=None,
+              timeout=None, retry_failed=False, log=None, stream=None):
+    """Runs what the output folder does not hold yet. Returns (Output, summary dict)."""
+    stream = stream or sys.stderr
+    log = log or (lambda message: print(message, file=stream, flush=True))
+    files, config = target.files(lwr_cosim, input_file)
+    config.update(command=target.command, options=list(options), keep=keep.for_worker(), timeout=timeout)
+    identity = {"fingerprint": fingerprint(files, config), "keep": keep.identity(),
+                "target": target.path, "command": target.command, "options": list(options),
+                "input_file": os.path.abspath(input_file) if input_file else None,
+                "lwr_cosim": os.path.abspath(lwr_cosim), "parameters": study.names, "study": study.description}
+    output = Output(output_dir, identity, keep.columns(), keep.signals is not None, keep.whole)
+    try:
+        todo = []
+        skipped = 0
+        for index, values in enumerate(study.runs):
+            params = list(zip(study.names, values))
+            if output.done(index, params, retry_failed):
+                skipped += 1
+            else:
+                todo.append((index, params))
+        summary = {"total": len(study.runs), "skipped": skipped, "interrupted": False}
+        if skipped:
+            log("sweep: %d of %d runs are in %s already" % (skipped, len(study.runs), output_dir))
+        if todo:
+            summary["interrupted"] = not _run(todo, files, config, identity["fingerprint"], output, study, scheduler,
+                                             workers, log, stream, skipped)
+        output.write_table(study)
+        counts = {"ok": 0, "failed": 0, "not-run": 0}
+        for index, values in enumerate(study.runs):
+            record = output.records.get(index)
+            if record is None or record["params"] != [[n, v] for n, v in zip(study.names, values)]:
+                counts["not-run"] += 1
+            else:
+                counts[record["status"]] = counts.get(record["status"], 0) + 1
+        summary.update(counts)
+        return output, summary
+    finally:
+        output.close()
+
+
+def _run(todo, files, config, digest, output, study, scheduler, workers, log, stream, skipped):
+    """Returns False when interrupted."""
+    import cloudpickle
+    from distributed import as_completed
+    from distributed.scheduler import KilledWorker
+
+    # The worker code goes to the workers with the tasks and the plugin, by value.
+    cloudpickle.register_pickle_by_value(worker_module)
+    previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+
+    def stop(number, frame):
+        raise Interrupted()
+    for s in previous:
+        signal.signal(s, stop)
+    client = cluster = None
+    plugin_name = None
+    progress = Progress(len(study.runs), skipped, stream)
+    in_flight = {}      # task key -> (future, index, params)
+    requeued = {}       # index -> how often a run was stopped by a worker's shutdown
+    try:
+        client, cluster = connect(scheduler, workers, log)
+        if scheduler:
+            log("sweep: Dask scheduler %s" % scheduler)
+        if not client.scheduler_info().get("workers"):
+            log("sweep: waiting for a worker to join the cluster")
+            client.wait_for_workers(1)
+        plugin_name = "lwr-sweep-%s-%s" % (digest[:12], uuid.uuid4().hex[:8])
+        client.register_worker_plugin(worker_module.RunFiles(plugin_name, files, config), name=plugin_name,
+                                      nanny=False)
+        pending = list(reversed(todo))
+        completed = as_completed()
+        threads = [0, -1e9]   # threads of the cluster, and when they were counted
+
+        def in_flight_limit():
+            now = time.monotonic()
+            if now - threads[1] > 10.0:
+                threads[0] = sum(client.nthreads().values())
+                threads[1] = now
+            return max(MIN_TASKS_IN_FLIGHT, TASKS_AHEAD_PER_THREAD * threads[0])
+
+        def submit_more():
+            limit = in_flight_limit()
+            while pending and len(in_flight) < limit:
+                index, params = pending.pop()
+                attempt = requeued.get(index, 0)
+                key = "%s-run-%d" % (plugin_name, index) + ("-%d" % attempt if attempt else "")
+                future = client.submit(worker_module.run_variant, plugin_name, index, params, key=key, retries=1,
+                                       pure=False)
+                in_flight[future.key] = (future, index, params)
+                completed.add(future)
+
+        submit_more()
+        progress.start()
+        for future in completed:
+            _, index, params = in_flight.pop(future.key)
+            try:
+                record = future.result()
+            except KilledWorker as error:
+                record = failed_record(index, params, "every worker that ran it died (%d times; Dask's KilledWorker)"
+                                       % error.allowed_failures)
+            except Exception as error:  # an error of the worker, not of the run (that is a record)
+                record = failed_record(index, params, "%s: %s" % (type(error).__name__, error))
+            future.release()
+            if record["status"] == "interrupted" and requeued.get(index, 0) < MAX_REQUEUES:
+                # Stopped by a worker's shutdown (its plugin's teardown) or by a signal to its
+                # process group: not done, so it goes to the cluster again.
+                requeued[index] = requeued.get(index, 0) + 1
+                pending.append((index, params))
+            else:
+                if record["status"] == "interrupted":
+                    record["status"] = "failed"
+                    record["error"] += " (%d times)" % (MAX_REQUEUES + 1)
+                output.add(record)
+                progress.finished(record)
+                if record["status"] == "failed":
+                    progress.message("sweep: run %d failed (%s): %s" % (
+                        index, ", ".join("%s=%s" % (n, v) for n, v in params), record["error"]))
+            submit_more()
+        progress.stop()
+        return True
+    except (Interrupted, KeyboardInterrupt):
+        progress.stop()
+        log("sweep: interrupted; %d of %d runs are finished in %s, the same command again makes the others"
+            % (len(output.records), len(study.runs), output.directory))
+        return False
+    finally:
+        progress.stop()
+        # Cleaning up is not interrupted by a second Ctrl-C.
+        for s in previous:
+            signal.signal(s, signal.SIG_IGN)
+        try:
+            if client is not None:
+                try:
+                    if in_flight:
+                        client.cancel([f for f, _, _ in in_flight.values()])
+                    if plugin_name is not None:
+                        # Its teardown kills the lwr-cosim processes of runs still going.
+                        client.unregister_worker_plugin(plugin_name, nanny=False)
+                except Exception as error:
+                    log("sweep: warning: while stopping the runs on the cluster: %s" % error)
+                client.close()
+            if cluster is not None:
+                cluster.close()
+        finally:
+            for s, handler in previous.items():
+                signal.signal(s, handler)
+
+
+def failed_record(index, params, error):
+    return {"index": index, "params": [list(p) for p in params], "worker": "", "status": "failed", "error": error,
+            "exit_code": None, "wall_time": None, "cpu_time": None, "values": {}, "signals": None, "result": None}

@@ -1,0 +1,392 @@
+"""What runs on a Dask worker: one lwr-cosim run of one variant, and the files it needs.
+
+This module is sent to the workers by value (cloudpickle.register_pickle_by_value), so a
+worker needs Python, Dask's distributed and the runtime libraries of the lwr-cosim binary, but
+no copy of this package and no file system shared with the client. It therefore imports only
+the standard library and distributed, and nothing else of lwr_sweep.
+
+RunFiles, a worker plugin, carries the bytes of the lwr-cosim binary, the FMUs, the system and
+the input file. Dask hands a registered plugin to every worker that is there or joins later, and
+its setup() writes the files into the worker's local directory once. run_variant() then runs
+`lwr-cosim run` (or run-single) for one variant in a temporary directory of its own: a copy of
+the system whose component sources point at the worker's FMU files, TMPDIR for the master's
+unpacked FMUs, the result CSV. The variant's values go on the command line as
+`--start-value NAME VALUE`, as text, so the run is the one a user makes by hand with the same
+arguments, bit for bit. The record it returns holds what the sweep keeps of the result.
+"""
+
+import math
+import os
+import shutil
+import signal
+import subprocess
+import tempfile
+import threading
+import time
+import zlib
+
+try:
+    from distributed import WorkerPlugin, get_worker
+except ImportError:  # the client imports the pure functions below without Dask
+    WorkerPlugin = object
+    get_worker = None
+
+# The master's exit status when SIGINT or SIGTERM stopped it (master/README.md).
+EXIT_INTERRUPTED = 130
+# How much of a failed run's stderr goes into its record (its end says why it failed).
+ERROR_TAIL_CHARS = 2000
+
+
+def run_variant(plugin_name, index, params):
+    """The task of one run: `params` is a list of (name, value text) pairs. Returns its record."""
+    worker = get_worker()
+    plugin = worker.plugins.get(plugin_name)
+    if plugin is None or getattr(plugin, "directory", None) is None:
+        raise RuntimeError("worker %s has not received the sweep's files (plugin %s)" % (worker.address, plugin_name))
+    return plugin.run(index, params, worker.address)
+
+
+class RunFiles(WorkerPlugin):
+    """The files and settings of one sweep, set up in each worker's local directory.
+
+    files:  relative path -> (bytes, executable?)
+    config: command ('run' or 'run-single'), lwr_cosim, system, input (relative paths into
+            files; input may be None), system_text (the .ssd with its component sources as
+            placeholders {0}, {1}, ... for the FMU paths in fmu_paths; None for run-single),
+            options (more lwr-cosim arguments), keep (see reduce_result), timeout [s] or None.
+    """
+
+    def __init__(self, name, files, config):
+        self.name = name
+        self.files = files
+        self.config = config
+        self.directory = None
+
+    def setup(self, worker):
+        root = os.path.join(worker.local_directory, self.name)
+        os.makedirs(root, exist_ok=True)
+        for relative, (data, executable) in self.files.items():
+            path = os.path.join(root, relative)
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            # Written under another name and renamed, so that a file is never seen half written.
+            part = path + ".part"
+            with open(part, "wb") as f:
+                f.write(data)
+            os.chmod(part, 0o755 if executable else 0o644)
+            os.replace(part, path)
+        self.files = None  # the worker keeps them on disk; the scheduler keeps the plugin's bytes
+        self._lock = threading.Lock()
+        self._running = {}   # run index -> Child
+        self._closing = False
+        self.directory = root
+
+    def teardown(self, worker):
+        # The sweep is over, interrupted, or the worker closes: no lwr-cosim of it may go on.
+        if self.directory is None:
+            return
+        with self._lock:
+            self._closing = True
+            children = list(self._running.values())
+        for child in children:
+            child.kill("interrupted: the sweep was stopped or its worker closed")
+        shutil.rmtree(self.directory, ignore_errors=True)
+
+    def run(self, index, params, worker_address):
+        run_dir = tempfile.mkdtemp(prefix="run-%06d-" % index, dir=self.directory)
+        try:
+            return self._run_in(run_dir, index, params, worker_address)
+        finally:
+            shutil.rmtree(run_dir, ignore_errors=True)
+
+    def _run_in(self, run_dir, index, params, worker_address):
+        config = self.config
+        root = self.directory
+        if config["system_text"] is not None:
+            # The variant's own copy of the system, its components' sources pointing at this
+            # worker's copies of the FMUs.
+            system = os.path.join(run_dir, os.path.basename(config["system"]))
+            fmus = [_xml_attribute_text(os.path.join(root, p)) for p in config["fmu_paths"]]
+            with open(system, "w", encoding="utf-8") as f:
+                f.write(config["system_text"].format(*fmus))
+        else:
+            system = os.path.join(root, config["system"])
+        output = os.path.join(run_dir, "result.csv")
+        args = [os.path.join(root, config["lwr_cosim"]), config["command"], system, "--output-file", output]
+        if config["input"]:
+            args += ["--input-file", os.path.join(root, config["input"])]
+        args += list(config["options"])
+        for name, value in params:
+            args += ["--start-value", name, value]
+        record = {"index": index, "params": [list(p) for p in params], "worker": worker_address,
+                  "status": "failed", "error": "", "exit_code": None, "wall_time": None, "cpu_time": None,
+                  "values": {}, "signals": None, "result": None}
+        env = dict(os.environ, TMPDIR=run_dir)
+        log_path = os.path.join(run_dir, "stderr.txt")
+        with open(log_path, "wb") as log:
+            started = time.monotonic()
+            try:
+                process = subprocess.Popen(args, stdin=subprocess.DEVNULL, stdout=log, stderr=log, cwd=run_dir,
+                                           env=env)
+            except OSError as error:
+                record["error"] = "cannot start lwr-cosim: %s" % error
+                return record
+            child = Child(process)
+            with self._lock:
+                closing = self._closing
+                self._running[index] = child
+            if closing:
+                child.kill("interrupted: the sweep was stopped")
+            timer = None
+            if config["timeout"]:
+                timer = threading.Timer(config["timeout"], child.kill,
+                                        ("timed out after %g s" % config["timeout"],))
+                timer.daemon = True
+                timer.start()
+            try:
+                exit_code, cpu_time = child.wait()
+            finally:
+                if timer is not None:
+                    timer.cancel()
+                with self._lock:
+                    self._running.pop(index, None)
+            record["wall_time"] = time.monotonic() - started
+        record["exit_code"] = exit_code
+        record["cpu_time"] = cpu_time
+        keep = config["keep"]
+        if exit_code == 0:
+            try:
+                record.update(reduce_result(output, keep))
+                record["status"] = "ok"
+            except ResultError as error:
+                record["error"] = "the result %s" % error
+            return record
+        if child.killed_because is not None:
+            record["error"] = child.killed_because
+            if child.killed_because.startswith("interrupted"):
+                record["status"] = "interrupted"
+        elif exit_code == EXIT_INTERRUPTED or exit_code in (-signal.SIGINT, -signal.SIGTERM):
+            # Stopped by a signal that was not meant for this run alone (Ctrl-C in the terminal
+            # reaches the whole process group): the run is not done, a rerun makes it.
+            record["status"] = "interrupted"
+            record["error"] = "interrupted: lwr-cosim was stopped by a signal"
+        else:
+            what = ("killed by signal %s" % _signal_name(-exit_code)) if exit_code < 0 else ("exit status %d" % exit_code)
+            record["error"] = "lwr-cosim %s: %s" % (what, _tail(log_path))
+        # What a failed run wrote before it stopped is kept where the whole result or signals are
+        # kept (the master's CSV holds exactly the rows up to the failure).
+        if record["status"] == "failed" and (keep["signals"] is not None or keep["whole"]):
+            try:
+                partial = reduce_result(output, dict(keep, final=[], stats=[]))
+                record["signals"], record["result"] = partial["signals"], partial["result"]
+            except ResultError:
+                pass
+        return record
+
+
+class Child:
+    """One lwr-cosim process: waits for it with its resource usage, and kills it at most once,
+    never after it has been reaped (so never another process that got its pid)."""
+
+    def __init__(self, process):
+        self.process = process
+        self.killed_because = None
+        self._lock = threading.Lock()
+        self._reaped = False
+
+    def kill(self, reason):
+        with self._lock:
+            if self._reaped or self.killed_because is not None:
+                return
+            self.killed_because = reason
+            try:
+                self.process.kill()
+            except OSError:
+                pass
+
+    def wait(self):
+        """Returns (exit code as Popen gives it, CPU time [s] of the process)."""
+        pid = self.process.pid
+        # Wait without reaping, so that the pid stays this process's while kill() may run.
+        while True:
+            try:
+                os.waitid(os.P_PID, pid, os.WEXITED | os.WNOWAIT)
+                break
+            except InterruptedError:
+                continue
+        with self._lock:
+            _, status, usage = os.wait4(pid, 0)
+            self._reaped = True
+        exit_code = os.waitstatus_to_exitcode(status)
+        self.process.returncode = exit_code
+        return exit_code, usage.ru_utime + usage.ru_stime
+
+
+class ResultError(Exception):
+    pass
+
+
+def reduce_result(path, keep):
+    """What the sweep keeps of one result CSV (master/README.md, "CSV files"):
+
+    keep["final"]:   names whose value in the last row is kept (as text, exactly as written)
+    keep["stats"]:   (function, name) pairs, function max, min or mean over the rows
+    keep["signals"]: None, or (names, interval [s] or None): those columns at that interval
+    keep["whole"]:   keep the whole file
+    Returns {"values": {column: text}, "rows": n, "signals": zlib bytes or None, "result": ...}.
+    """
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except OSError as error:
+        raise ResultError("cannot be read: %s" % error.strerror)
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise ResultError("is not UTF-8 text")
+    lines = text.split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()
+    if not lines:
+        raise ResultError("is empty")
+    names = parse_header(lines[0])
+    rows = lines[1:]
+    column = {name: i for i, name in enumerate(names)}
+
+    def index_of(name):
+        if name not in column:
+            raise ResultError("has no column '%s'" % name)
+        return column[name]
+
+    if not rows:
+        raise ResultError("has no rows")
+    last = rows[-1].split(",")
+    values = {"final:time": last[0]}
+    for name in keep["final"]:
+        values["final:" + name] = last[index_of(name)]
+    if keep["stats"]:
+        wanted = [(function, name, index_of(name)) for function, name in keep["stats"]]
+        indices = sorted({i for _, _, i in wanted})
+        series = {i: [] for i in indices}
+        for row in rows:
+            fields = row.split(",")
+            for i in indices:
+                series[i].append(fields[i])
+        for function, name, i in wanted:
+            values["%s:%s" % (function, name)] = statistic(function, series[i])
+    signals = None
+    if keep["signals"] is not None:
+        signal_names, interval = keep["signals"]
+        indices = [0] + [index_of(name) for name in signal_names]
+        out = [",".join(quote_name(names[i]) for i in indices)]
+        for row in thin_rows(rows, interval):
+            fields = row.split(",")
+            out.append(",".join(fields[i] for i in indices))
+        signals = zlib.compress(("\n".join(out) + "\n").encode("utf-8"), 1)
+    result = zlib.compress(data, 1) if keep["whole"] else None
+    return {"values": values, "rows": len(rows), "signals": signals, "result": result}
+
+
+def statistic(function, texts):
+    """max and min give the field as written (so exact); mean the shortest text of the double."""
+    numbers = [float(t) for t in texts]
+    if function == "mean":
+        return number_text(math.fsum(numbers) / len(numbers))
+    pick = max if function == "max" else min
+    i = pick(range(len(numbers)), key=numbers.__getitem__)
+    return texts[i]
+
+
+def thin_rows(rows, interval):
+    """The rows at t0, t0 + T, t0 + 2T, ... (the first row at or after each), and the last row.
+    Every row when interval is None."""
+    if interval is None or not rows:
+        return rows
+    t0 = float(rows[0].split(",", 1)[0])
+    # A row counts as on the grid when it is within a billionth of T short of a grid time, so
+    # that t0 + n h rounded below n T does not slip to the next row.
+    slack = 1e-9 * interval
+    kept = [rows[0]]
+    k = 1
+    for row in rows[1:-1]:
+        t = float(row.split(",", 1)[0])
+        if t >= t0 + k * interval - slack:
+            kept.append(row)
+            k = math.floor((t - t0 + slack) / interval) + 1
+    if len(rows) > 1:
+        kept.append(rows[-1])
+    return kept
+
+
+def parse_header(line):
+    """The names of a header line of quoted (or bare) names, quotes doubled inside."""
+    names = []
+    i, n = 0, len(line)
+    while True:
+        if i < n and line[i] == '"':
+            i += 1
+            chars = []
+            while True:
+                j = line.find('"', i)
+                if j < 0:
+                    raise ResultError("has an unterminated quote in its header")
+                chars.append(line[i:j])
+                if j + 1 < n and line[j + 1] == '"':
+                    chars.append('"')
+                    i = j + 2
+                    continue
+                i = j + 1
+                break
+            names.append("".join(chars))
+        else:
+            j = line.find(",", i)
+            j = n if j < 0 else j
+            names.append(line[i:j].strip())
+            i = j
+        if i >= n:
+            break
+        if line[i] != ",":
+            raise ResultError("has a malformed header")
+        i += 1
+    if not names or names[0] != "time":
+        raise ResultError("does not start with a 'time' column")
+    return names
+
+
+def quote_name(name):
+    return '"' + name.replace('"', '""') + '"'
+
+
+def number_text(x):
+    """The shortest %g text that reads back as the same double (1e+08, not 100000000.0)."""
+    if math.isnan(x) or math.isinf(x):
+        return repr(x)
+    for digits in range(1, 18):
+        text = "%.*g" % (digits, x)
+        if float(text) == x:
+            return text
+    return repr(x)
+
+
+def _xml_attribute_text(path):
+    return path.replace("&", "&amp;").replace("<", "&lt;").replace('"', "&quot;")
+
+
+def _signal_name(number):
+    try:
+        return signal.Signals(number).name
+    except ValueError:
+        return str(number)
+
+
+def _tail(path):
+    try:
+        with open(path, "rb") as f:
+            f.seek(0, os.SEEK_END)
+            size = f.tell()
+            f.seek(max(0, size - ERROR_TAIL_CHARS))
+            text = f.read().decode("utf-8", "replace").strip()
+    except OSError:
+        return "(no message)"
+    if size > ERROR_TAIL_CHARS:
+        text = "..." + text
+    return " | ".join(line.strip() for line in text.splitlines() if line.strip()) or "(no message)"
