@@ -20,10 +20,10 @@ import json
 import os
 import signal
 import sys
-import threading
 import time
 import uuid
 
+from . import results as results_module
 from . import worker as worker_module
 from .errors import SweepError
 from .output import Output
@@ -63,8 +63,14 @@ def connect(scheduler, workers, log):
             raise SweepError("cannot reach the Dask scheduler at %s: %s" % (scheduler, error)) from None
         return client, None
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                           silence_logs=logging.ERROR)
+    # The worker processes inherit SIGINT ignored: Ctrl-C in the terminal reaches the whole
+    # process group, and the sweep, not each worker, is to handle it (by stopping the runs).
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=logging.ERROR)
+    finally:
+        signal.signal(signal.SIGINT, previous)
     log("sweep: a local Dask cluster of %d worker%s" % (n, "" if n == 1 else "s"))
     return Client(cluster), cluster
 
@@ -118,6 +124,7 @@ def _run(todo, files, config, digest, output, study, scheduler, workers, log, st
 
     # The worker code goes to the workers with the tasks and the plugin, by value.
     cloudpickle.register_pickle_by_value(worker_module)
+    cloudpickle.register_pickle_by_value(results_module)
     previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
 
     def stop(number, frame):

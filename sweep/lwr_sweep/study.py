@@ -19,7 +19,7 @@ Two ways to write one:
 
   A full factorial takes lists ("msd.x0" = [0.1, 0.2]) or { linspace = [from, to, count] } or
   { logspace = [from, to, count] } and runs every combination, the first parameter varying
-  slowest. Numbers become the shortest text that reads back as the same double (1e+07).
+  slowest. Numbers become the shortest text that reads back as the same double (10000000, 1e-07).
 
 Every problem is reported as path:line:column, before any run: syntax, unknown keys, a name the
 system has no variable for or whose start value lwr-cosim could not set, a value that is not of
@@ -35,7 +35,7 @@ import statistics
 import tomllib
 
 from .errors import StudyError, SweepError
-from .worker import number_text
+from .results import number_text
 
 # Names the result table uses for its own columns.
 RESERVED_COLUMNS = {"run", "status", "error", "wall_time", "cpu_time", "worker"}
@@ -390,9 +390,13 @@ def table_values(spec, key, sampled, fail):
                 elif kind == "linspace":
                     x = a + (b - a) * i / (count - 1)
                 else:
-                    x = a * (b / a) ** (i / (count - 1))
+                    # Through the decimal logarithm, so that whole decades come out exact.
+                    la, lb = math.log10(a), math.log10(b)
+                    x = 10.0 ** (la + (lb - la) * i / (count - 1))
                 values.append(number_text(x))
             return values
+    if all(isinstance(v, dict) or sub not in ("low", "high", "mean", "std") for sub, v in spec.items()):
+        fail(key, "'%s' is a table: a name with a dot must be quoted (\"%s.%s\" = ...)" % (key[-1], key[-1], next(iter(spec), "")))
     fail(key, "a parameter's table needs distribution = ..., linspace = [...] or logspace = [...]")
 
 
@@ -420,7 +424,8 @@ class TomlPositions:
             if parts is None or end >= len(line) or line[end] != "=":
                 continue
             path = table + tuple(parts)
-            self.positions.setdefault(path, (number, indent + 1))
+            for k in range(len(parts)):
+                self.positions.setdefault(table + tuple(parts[:k + 1]), (number, indent + 1))
             # The keys of an inline table that follows on this line.
             rest = line[end + 1:]
             brace = rest.find("{")

@@ -3,7 +3,7 @@
 This module is sent to the workers by value (cloudpickle.register_pickle_by_value), so a
 worker needs Python, Dask's distributed and the runtime libraries of the lwr-cosim binary, but
 no copy of this package and no file system shared with the client. It therefore imports only
-the standard library and distributed, and nothing else of lwr_sweep.
+the standard library, distributed and the functions of results.py (sent by value too).
 
 RunFiles, a worker plugin, carries the bytes of the lwr-cosim binary, the FMUs, the system and
 the input file. Dask hands a registered plugin to every worker that is there or joins later, and
@@ -15,7 +15,6 @@ unpacked FMUs, the result CSV. The variant's values go on the command line as
 arguments, bit for bit. The record it returns holds what the sweep keeps of the result.
 """
 
-import math
 import os
 import shutil
 import signal
@@ -23,13 +22,12 @@ import subprocess
 import tempfile
 import threading
 import time
-import zlib
 
-try:
-    from distributed import WorkerPlugin, get_worker
-except ImportError:  # the client imports the pure functions below without Dask
-    WorkerPlugin = object
-    get_worker = None
+from distributed import WorkerPlugin, get_worker
+
+# Names, not the module: cloudpickle sends functions of a module registered by value, but a
+# module object itself only by name, which a worker could not import.
+from .results import ResultError, reduce_result
 
 # The master's exit status when SIGINT or SIGTERM stopped it (master/README.md).
 EXIT_INTERRUPTED = 130
@@ -219,152 +217,6 @@ class Child:
         exit_code = os.waitstatus_to_exitcode(status)
         self.process.returncode = exit_code
         return exit_code, usage.ru_utime + usage.ru_stime
-
-
-class ResultError(Exception):
-    pass
-
-
-def reduce_result(path, keep):
-    """What the sweep keeps of one result CSV (master/README.md, "CSV files"):
-
-    keep["final"]:   names whose value in the last row is kept (as text, exactly as written)
-    keep["stats"]:   (function, name) pairs, function max, min or mean over the rows
-    keep["signals"]: None, or (names, interval [s] or None): those columns at that interval
-    keep["whole"]:   keep the whole file
-    Returns {"values": {column: text}, "rows": n, "signals": zlib bytes or None, "result": ...}.
-    """
-    try:
-        with open(path, "rb") as f:
-            data = f.read()
-    except OSError as error:
-        raise ResultError("cannot be read: %s" % error.strerror)
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise ResultError("is not UTF-8 text")
-    lines = text.split("\n")
-    if lines and lines[-1] == "":
-        lines.pop()
-    if not lines:
-        raise ResultError("is empty")
-    names = parse_header(lines[0])
-    rows = lines[1:]
-    column = {name: i for i, name in enumerate(names)}
-
-    def index_of(name):
-        if name not in column:
-            raise ResultError("has no column '%s'" % name)
-        return column[name]
-
-    if not rows:
-        raise ResultError("has no rows")
-    last = rows[-1].split(",")
-    values = {"final:time": last[0]}
-    for name in keep["final"]:
-        values["final:" + name] = last[index_of(name)]
-    if keep["stats"]:
-        wanted = [(function, name, index_of(name)) for function, name in keep["stats"]]
-        indices = sorted({i for _, _, i in wanted})
-        series = {i: [] for i in indices}
-        for row in rows:
-            fields = row.split(",")
-            for i in indices:
-                series[i].append(fields[i])
-        for function, name, i in wanted:
-            values["%s:%s" % (function, name)] = statistic(function, series[i])
-    signals = None
-    if keep["signals"] is not None:
-        signal_names, interval = keep["signals"]
-        indices = [0] + [index_of(name) for name in signal_names]
-        out = [",".join(quote_name(names[i]) for i in indices)]
-        for row in thin_rows(rows, interval):
-            fields = row.split(",")
-            out.append(",".join(fields[i] for i in indices))
-        signals = zlib.compress(("\n".join(out) + "\n").encode("utf-8"), 1)
-    result = zlib.compress(data, 1) if keep["whole"] else None
-    return {"values": values, "rows": len(rows), "signals": signals, "result": result}
-
-
-def statistic(function, texts):
-    """max and min give the field as written (so exact); mean the shortest text of the double."""
-    numbers = [float(t) for t in texts]
-    if function == "mean":
-        return number_text(math.fsum(numbers) / len(numbers))
-    pick = max if function == "max" else min
-    i = pick(range(len(numbers)), key=numbers.__getitem__)
-    return texts[i]
-
-
-def thin_rows(rows, interval):
-    """The rows at t0, t0 + T, t0 + 2T, ... (the first row at or after each), and the last row.
-    Every row when interval is None."""
-    if interval is None or not rows:
-        return rows
-    t0 = float(rows[0].split(",", 1)[0])
-    # A row counts as on the grid when it is within a billionth of T short of a grid time, so
-    # that t0 + n h rounded below n T does not slip to the next row.
-    slack = 1e-9 * interval
-    kept = [rows[0]]
-    k = 1
-    for row in rows[1:-1]:
-        t = float(row.split(",", 1)[0])
-        if t >= t0 + k * interval - slack:
-            kept.append(row)
-            k = math.floor((t - t0 + slack) / interval) + 1
-    if len(rows) > 1:
-        kept.append(rows[-1])
-    return kept
-
-
-def parse_header(line):
-    """The names of a header line of quoted (or bare) names, quotes doubled inside."""
-    names = []
-    i, n = 0, len(line)
-    while True:
-        if i < n and line[i] == '"':
-            i += 1
-            chars = []
-            while True:
-                j = line.find('"', i)
-                if j < 0:
-                    raise ResultError("has an unterminated quote in its header")
-                chars.append(line[i:j])
-                if j + 1 < n and line[j + 1] == '"':
-                    chars.append('"')
-                    i = j + 2
-                    continue
-                i = j + 1
-                break
-            names.append("".join(chars))
-        else:
-            j = line.find(",", i)
-            j = n if j < 0 else j
-            names.append(line[i:j].strip())
-            i = j
-        if i >= n:
-            break
-        if line[i] != ",":
-            raise ResultError("has a malformed header")
-        i += 1
-    if not names or names[0] != "time":
-        raise ResultError("does not start with a 'time' column")
-    return names
-
-
-def quote_name(name):
-    return '"' + name.replace('"', '""') + '"'
-
-
-def number_text(x):
-    """The shortest %g text that reads back as the same double (1e+08, not 100000000.0)."""
-    if math.isnan(x) or math.isinf(x):
-        return repr(x)
-    for digits in range(1, 18):
-        text = "%.*g" % (digits, x)
-        if float(text) == x:
-            return text
-    return repr(x)
 
 
 def _xml_attribute_text(path):
