@@ -101,7 +101,7 @@ def run_sweep(target, study, keep, options, lwr_cosim, input_file, output_dir, s
             log("sweep: %d of %d runs are in %s already" % (skipped, len(study.runs), output_dir))
         if todo:
             summary["interrupted"] = not _run(todo, files, config, identity["fingerprint"], output, study, scheduler,
-                                             workers, log, stream, skipped)
+                                             workers, log, stream, skipped, summary)
         output.write_table(study)
         counts = {"ok": 0, "failed": 0, "not-run": 0}
         for index, values in enumerate(study.runs):
@@ -116,8 +116,9 @@ def run_sweep(target, study, keep, options, lwr_cosim, input_file, output_dir, s
         output.close()
 
 
-def _run(todo, files, config, digest, output, study, scheduler, workers, log, stream, skipped):
-    """Returns False when interrupted."""
+def _run(todo, files, config, digest, output, study, scheduler, workers, log, stream, skipped, timing):
+    """Returns False when interrupted. Puts into `timing` the seconds until the cluster was ready
+    and had the files (startup_seconds) and from then to the last record (run_seconds)."""
     import cloudpickle
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
@@ -136,6 +137,7 @@ def _run(todo, files, config, digest, output, study, scheduler, workers, log, st
     progress = Progress(len(study.runs), skipped, stream)
     in_flight = {}      # task key -> (future, index, params)
     requeued = {}       # index -> how often a run was stopped by a worker's shutdown
+    began = time.monotonic()
     try:
         client, cluster = connect(scheduler, workers, log)
         if scheduler:
@@ -168,6 +170,8 @@ def _run(todo, files, config, digest, output, study, scheduler, workers, log, st
                 in_flight[future.key] = (future, index, params)
                 completed.add(future)
 
+        ready = time.monotonic()
+        timing["startup_seconds"] = ready - began
         submit_more()
         progress.start()
         for future in completed:
@@ -195,6 +199,7 @@ def _run(todo, files, config, digest, output, study, scheduler, workers, log, st
                     progress.message("sweep: run %d failed (%s): %s" % (
                         index, ", ".join("%s=%s" % (n, v) for n, v in params), record["error"]))
             submit_more()
+        timing["run_seconds"] = time.monotonic() - ready
         progress.stop()
         return True
     except (Interrupted, KeyboardInterrupt):

@@ -21,22 +21,26 @@ def reduce_result(path, keep):
     keep["whole"]:   keep the whole file
     Returns {"values": {column: text}, "rows": n, "signals": zlib bytes or None, "result": ...}.
     """
-    try:
-        with open(path, "rb") as f:
-            data = f.read()
-    except OSError as error:
-        raise ResultError("cannot be read: %s" % error.strerror)
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise ResultError("is not UTF-8 text")
-    lines = text.split("\n")
-    if lines and lines[-1] == "":
-        lines.pop()
-    if not lines:
-        raise ResultError("is empty")
-    names = parse_header(lines[0])
-    rows = lines[1:]
+    if not keep["stats"] and keep["signals"] is None and not keep["whole"]:
+        # Only the last row is wanted: the header and the file's end are read, not its middle
+        # (a result of the arm and the contact world is 25 MB a simulated second).
+        data = None
+        header, last = first_and_last_line(path)
+        names = parse_header(header)
+        rows = [last] if last is not None else []
+    else:
+        try:
+            with open(path, "rb") as f:
+                data = f.read()
+        except OSError as error:
+            raise ResultError("cannot be read: %s" % error.strerror)
+        lines = decode(data).split("\n")
+        if lines and lines[-1] == "":
+            lines.pop()
+        if not lines:
+            raise ResultError("is empty")
+        names = parse_header(lines[0])
+        rows = lines[1:]
     column = {name: i for i, name in enumerate(names)}
 
     def index_of(name):
@@ -46,6 +50,13 @@ def reduce_result(path, keep):
 
     if not rows:
         raise ResultError("has no rows")
+    try:
+        return kept(data, names, rows, keep, index_of)
+    except (IndexError, ValueError):
+        raise ResultError("has a row that is short or not numbers") from None
+
+
+def kept(data, names, rows, keep, index_of):
     last = rows[-1].split(",")
     values = {"final:time": last[0]}
     for name in keep["final"]:
@@ -70,7 +81,39 @@ def reduce_result(path, keep):
             out.append(",".join(fields[i] for i in indices))
         signals = zlib.compress(("\n".join(out) + "\n").encode("utf-8"), 1)
     result = zlib.compress(data, 1) if keep["whole"] else None
-    return {"values": values, "rows": len(rows), "signals": signals, "result": result}
+    return {"values": values, "rows": None if data is None else len(rows), "signals": signals, "result": result}
+
+
+def decode(data):
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise ResultError("is not UTF-8 text") from None
+
+
+def first_and_last_line(path, chunk=1 << 16):
+    """The header line and the last row (None when there is none), without the newlines."""
+    try:
+        with open(path, "rb") as f:
+            header = f.readline()
+            if not header:
+                raise ResultError("is empty")
+            start = f.tell()
+            end = f.seek(0, 2)
+            if end == start:
+                return decode(header).rstrip("\n"), None
+            tail = b""
+            position = end
+            while position > start:
+                position = max(start, position - chunk)
+                f.seek(position)
+                tail = f.read(min(chunk, end - position)) + tail
+                if tail.rstrip(b"\n").find(b"\n") >= 0:
+                    break
+    except OSError as error:
+        raise ResultError("cannot be read: %s" % error.strerror) from None
+    body = tail.rstrip(b"\n")
+    return decode(header).rstrip("\n"), decode(body[body.rfind(b"\n") + 1:])
 
 
 def statistic(function, texts):

@@ -17,7 +17,8 @@ if(NOT TARGET lwr-cosim OR NOT TARGET MassSpringDamper_fmu)
 endif()
 get_property(msd_fmu TARGET MassSpringDamper_fmu PROPERTY LWR_FMU_FILE)
 
-foreach(case ClusterMatchesDirect WorkerKilled FailingVariant InterruptAndResume BadStudies StudyGenerators)
+foreach(case ClusterMatchesDirect WorkerKilled FailingVariant InterruptAndResume BadStudies StudyGenerators
+                ResultReduction)
   add_test(NAME sweep.${case}
            COMMAND ${sweep_python} ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py ${case}
                    --lwr-cosim $<TARGET_FILE:lwr-cosim> --fmu ${msd_fmu}

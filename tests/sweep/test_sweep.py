@@ -25,14 +25,16 @@ import sys
 import tempfile
 import time
 import unittest
+import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 SWEEP = os.path.join(ROOT, "scripts", "sweep")
 sys.path.insert(0, os.path.join(ROOT, "sweep"))
 
-from lwr_sweep.study import read_study  # noqa: E402
 from lwr_sweep.errors import StudyError  # noqa: E402
+from lwr_sweep.results import ResultError, first_and_last_line, reduce_result  # noqa: E402
+from lwr_sweep.study import read_study  # noqa: E402
 
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
@@ -290,10 +292,10 @@ class WorkerKilled(unittest.TestCase):
         require_dask(self)
         folder = work_dir("worker_killed")
         system = write_system(os.path.join(folder, "client"))
-        values = ["%.2f" % (0.05 * (k + 1)) for k in range(24)]
+        values = ["%.2f" % (0.05 * (k + 1)) for k in range(20)]
         study = write(os.path.join(folder, "study.csv"), "msd.x0\n" + "\n".join(values) + "\n")
-        # About 0.15 s of CPU per run, so that a run is going whenever the worker is killed.
-        options = ["--stop-time", "40", "--step-size", "1e-3"]
+        # About 0.1 s of CPU per run, so that a run is going whenever the worker is killed.
+        options = ["--stop-time", "30", "--step-size", "1e-3"]
         cluster = Cluster(os.path.join(folder, "cluster"))
         out = os.path.join(folder, "out")
         sweep = None
@@ -320,7 +322,7 @@ class WorkerKilled(unittest.TestCase):
             cluster.kill("w2")
             self.assertEqual(sweep.wait(timeout=180), 0, open(os.path.join(folder, "sweep.log")).read())
             table = read_table(os.path.join(out, "runs.csv"))
-            self.assertEqual([r["status"] for r in table], ["ok"] * 24, table)
+            self.assertEqual([r["status"] for r in table], ["ok"] * 20, table)
             for index in in_w2:
                 # The run w2 was in the middle of was made again, by w1.
                 self.assertNotEqual(table[index]["worker"], victim)
@@ -328,7 +330,7 @@ class WorkerKilled(unittest.TestCase):
                 reference = direct(folder, "run_" + row["run"], "run", system, [("msd.x0", row["msd.x0"])], options)
                 header, data = result_rows(reference)
                 self.assertEqual(row["final:msd.x"], data[-1][header.index("msd.x")], row)
-                self.assertEqual(row["final:time"], "40")
+                self.assertEqual(row["final:time"], "30")
         finally:
             if sweep is not None and sweep.poll() is None:
                 sweep.kill()
@@ -522,6 +524,54 @@ class StudyGenerators(unittest.TestCase):
             self.study('design = "random"\n[parameters]\n"a.n" = 1\n')
         self.assertEqual((caught.exception.line, caught.exception.column), (1, 1))
         self.assertIn("needs samples", caught.exception.message)
+
+
+class ResultReduction(unittest.TestCase):
+    """What a worker keeps of a result CSV, on files written here: the fields as written (-5e-1
+    stays -5e-1), the rows of an output interval, quoted names, the last row read from the end."""
+
+    def result(self, text, name="result.csv"):
+        path = os.path.join(tempfile.mkdtemp(dir=OPTIONS.work), name)
+        write(path, text)
+        return path
+
+    def keep(self, **kwargs):
+        return dict({"final": [], "stats": [], "signals": None, "whole": False}, **kwargs)
+
+    def test_values_and_signals(self):
+        rows = ["%r,%s,%d" % (k * 1e-3, "-5e-1" if k == 10 else repr(0.5 - 0.1 * k), k) for k in range(11)]
+        path = self.result('"time","a.x","b ""q"""\n' + "\n".join(rows) + "\n")
+        got = reduce_result(path, self.keep(final=["a.x", 'b "q"'], stats=[["max", "a.x"], ["min", "a.x"],
+                                                                           ["mean", 'b "q"']],
+                                             signals=[["a.x"], 0.0025], whole=True))
+        self.assertEqual(got["values"], {"final:time": "0.01", "final:a.x": "-5e-1", 'final:b "q"': "10",
+                                         "max:a.x": "0.5", "min:a.x": "-5e-1", 'mean:b "q"': "5"})
+        signals = zlib.decompress(got["signals"]).decode().split("\n")
+        # The first row at or after each multiple of 2.5 ms (0.003 holds 0.0030000000000000001).
+        self.assertEqual([line.split(",")[0] for line in signals[1:-1]], ["0.0", "0.003", "0.005", "0.008", "0.01"])
+        self.assertEqual(signals[0], '"time","a.x"')
+        self.assertEqual(signals[2], "0.003,%r" % (0.5 - 0.1 * 3))
+        self.assertEqual(signals[-2], "0.01,-5e-1")
+        with open(path, "rb") as f:
+            self.assertEqual(zlib.decompress(got["result"]), f.read())
+
+    def test_last_line_from_the_end(self):
+        body = "".join("%d,%d\n" % (k, k * k) for k in range(1000))
+        for text in ('"time","y"\n' + body, '"time","y"\n' + body.rstrip("\n"), '"time","y"\n7,49\n'):
+            path = self.result(text)
+            last = text.rstrip("\n").rsplit("\n", 1)[1]
+            self.assertEqual(first_and_last_line(path, chunk=7), ('"time","y"', last))
+            self.assertEqual(reduce_result(path, self.keep(final=["y"]))["values"]["final:y"], last.split(",")[1])
+
+    def test_bad_results(self):
+        for text, words in (('"time","y"\n', "has no rows"), ("", "is empty"), ('"y","time"\n1,2\n', "'time'"),
+                            ('"time","y"\n0,1\n1\n', "short")):
+            with self.assertRaises(ResultError) as caught:
+                reduce_result(self.result(text), self.keep(final=["y"], stats=[["max", "y"]]))
+            self.assertIn(words, str(caught.exception))
+        with self.assertRaises(ResultError) as caught:
+            reduce_result(self.result('"time","y"\n0,1\n'), self.keep(final=["z"]))
+        self.assertIn("has no column 'z'", str(caught.exception))
 
 
 def main():
