@@ -53,7 +53,8 @@ def parse_arguments(argv):
     p.add_argument("--output-dir", "-o", required=True, metavar="DIR",
                    help="runs.csv, kept signals and results, summary.png; a rerun into it skips what is done")
     p.add_argument("--scheduler", metavar="ADDRESS",
-                   help="a running Dask scheduler (tcp://host:8786); default: a local cluster")
+                   help="a running Dask scheduler: its address (tcp://host:8786) or its scheduler file (JSON); "
+                        "default: a local cluster")
     p.add_argument("--workers", type=int, metavar="N", help="workers of the local cluster (default: the cores)")
     p.add_argument("--final", nargs="*", default=["*"], metavar="PATTERN",
                    help="outputs whose final value goes into the table (default: every output; none when empty)")
@@ -115,11 +116,16 @@ def main(argv=None):
         if args.input_file and not os.path.isfile(args.input_file):
             raise SweepError("%s: no such input file" % args.input_file)
         if args.dry_run:
-            print("# %s: %d runs" % (study.description, len(study.runs)))
-            for index, values in enumerate(study.runs):
-                command = direct_command(lwr_cosim, target, "run_%06d.csv" % index, args.input_file, options,
-                                         zip(study.names, values))
-                print(" ".join(shlex.quote(a) for a in command))
+            try:
+                print("# %s: %d runs" % (study.description, len(study.runs)))
+                for index, values in enumerate(study.runs):
+                    command = direct_command(lwr_cosim, target, "run_%06d.csv" % index, args.input_file, options,
+                                             zip(study.names, values))
+                    print(" ".join(shlex.quote(a) for a in command))
+                sys.stdout.flush()
+            except BrokenPipeError:
+                # The reader (head, less) has what it wanted.
+                os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
             return EXIT_OK
         try:
             import distributed  # noqa: F401
@@ -150,7 +156,8 @@ def main(argv=None):
                   file=sys.stderr)
         else:
             picture = os.path.join(args.output_dir, "summary.png")
-            problem = summary_plot(study, output.records, column, picture, "%s: %s" % (target.name, column))
+            units = {n: target.unit(n) for n in study.names + target.output_names()}
+            problem = summary_plot(study, output.records, column, picture, "%s: %s" % (target.name, column), units)
             if problem:
                 print("sweep: %s" % problem, file=sys.stderr)
             else:

@@ -52,13 +52,18 @@ def fingerprint(files, config):
 
 def connect(scheduler, workers, log):
     """(client, cluster or None). A LocalCluster of `workers` processes of one thread each
-    (default: the cores), or a client of the running cluster at `scheduler`."""
+    (default: the cores), or a client of the running cluster at `scheduler` (an address such as
+    tcp://host:8786, or the JSON file that `dask scheduler --scheduler-file` writes)."""
     import logging
     from distributed import Client, LocalCluster
 
     if scheduler:
         try:
-            client = Client(scheduler, timeout="20s")
+            # A scheduler file (dask scheduler --scheduler-file, as on a batch system) or an address.
+            if os.path.isfile(scheduler):
+                client = Client(scheduler_file=scheduler, timeout="20s")
+            else:
+                client = Client(scheduler, timeout="20s")
         except (OSError, TimeoutError) as error:
             raise SweepError("cannot reach the Dask scheduler at %s: %s" % (scheduler, error)) from None
         return client, None

@@ -38,8 +38,15 @@ def axis_values(texts):
     return None, False
 
 
-def summary_plot(study, records, column, path, title):
-    """Writes the plot; returns None, or why there is none."""
+def with_unit(name, units):
+    """'max:contact.max_penetration [m]': the unit of the variable after the statistic's prefix."""
+    unit = units.get(name.split(":", 1)[1] if ":" in name else name)
+    return "%s [%s]" % (name, unit) if unit else name
+
+
+def summary_plot(study, records, column, path, title, units=None):
+    """Writes the plot; returns None, or why there is none. units: variable name -> unit."""
+    units = units or {}
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -64,13 +71,20 @@ def summary_plot(study, records, column, path, title):
     fig, ax = plt.subplots(figsize=(7.0, 4.8), dpi=110)
     if len(varying) == 1:
         one_parameter(ax, runs, varying[0], column)
+        ax.set_xlabel(with_unit(varying[0], units))
+        ax.set_ylabel(with_unit(column, units))
     elif len(varying) == 2:
-        two_parameters(fig, ax, runs, varying, column)
+        two_parameters(fig, ax, runs, varying, column, with_unit(column, units))
+        ax.set_xlabel(with_unit(varying[0], units))
+        ax.set_ylabel(with_unit(varying[1], units))
     else:
         ok = [v for _, v, _ in runs if v is not None]
         ax.hist(ok, bins=max(5, min(40, int(math.sqrt(len(ok))) + 1)), color="#4878a8", edgecolor="white")
-        ax.set_xlabel(column)
+        ax.set_xlabel(with_unit(column, units))
         ax.set_ylabel("runs")
+        # The values themselves on the axis (a spread of 1e-4 about -1.35 is read as such).
+        ax.ticklabel_format(axis="x", useOffset=False)
+        ax.tick_params(axis="x", labelrotation=30)
         failed = sum(1 for _, _, f in runs if f)
         ax.set_title("%d runs over %d parameters%s" % (len(ok), len(varying), ", %d failed" % failed if failed else ""),
                      fontsize=10)
@@ -97,12 +111,10 @@ def one_parameter(ax, runs, name, column):
         ax.legend()
     if log:
         ax.set_xscale("log")
-    ax.set_xlabel(name)
-    ax.set_ylabel(column)
     ax.grid(True, alpha=0.3)
 
 
-def two_parameters(fig, ax, runs, names, column):
+def two_parameters(fig, ax, runs, names, column, value_label):
     a, b = names
     levels_a = sorted({p[a] for p, _, _ in runs}, key=lambda t: (as_number(t) is None, as_number(t) or 0, t))
     levels_b = sorted({p[b] for p, _, _ in runs}, key=lambda t: (as_number(t) is None, as_number(t) or 0, t))
@@ -111,7 +123,7 @@ def two_parameters(fig, ax, runs, names, column):
         # A full grid: one cell per run, labelled with its value.
         grid = [[cells[(x, y)][0] if cells[(x, y)][0] is not None else math.nan for x in levels_a] for y in levels_b]
         image = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis")
-        fig.colorbar(image, ax=ax, label=column)
+        fig.colorbar(image, ax=ax, label=value_label)
         ax.set_xticks(range(len(levels_a)), [label(t) for t in levels_a])
         ax.set_yticks(range(len(levels_b)), [label(t) for t in levels_b])
         finite = [v for row in grid for v in row if not math.isnan(v)]
@@ -132,7 +144,7 @@ def two_parameters(fig, ax, runs, names, column):
             return
         ok = [(x, y, v) for x, y, (_, v, f) in zip(xa, xb, runs) if v is not None]
         points = ax.scatter([x for x, _, _ in ok], [y for _, y, _ in ok], c=[v for _, _, v in ok], cmap="viridis", s=30)
-        fig.colorbar(points, ax=ax, label=column)
+        fig.colorbar(points, ax=ax, label=value_label)
         failed = [(x, y) for x, y, (_, _, f) in zip(xa, xb, runs) if f]
         if failed:
             ax.plot([x for x, _ in failed], [y for _, y in failed], "x", color="red", markersize=8, label="failed")
@@ -141,5 +153,3 @@ def two_parameters(fig, ax, runs, names, column):
             ax.set_xscale("log")
         if log_b:
             ax.set_yscale("log")
-    ax.set_xlabel(a)
-    ax.set_ylabel(b)

@@ -25,8 +25,9 @@ def local_name(tag):
 
 
 class Variable:
-    def __init__(self, name, type_, causality, variability, initial):
+    def __init__(self, name, type_, causality, variability, initial, unit=None):
         self.name = name
+        self.unit = unit                # of the variable, else of its declared type; None
         self.type = type_               # Real, Integer, Boolean, String, Enumeration
         self.causality = causality
         self.variability = variability
@@ -67,16 +68,26 @@ class ModelDescription:
             raise SweepError("%s: modelDescription.xml: %s" % (fmu_path, error)) from None
         self.model_name = root.get("modelName", "")
         self.variables = []
+        type_units = {}
         for group in root:
+            if local_name(group.tag) == "TypeDefinitions":
+                for t in group:
+                    unit = next((k.get("unit") for k in t if k.get("unit")), None)
+                    if t.get("name") and unit:
+                        type_units[t.get("name")] = unit
             if local_name(group.tag) != "ModelVariables":
                 continue
             for v in group:
                 if local_name(v.tag) != "ScalarVariable":
                     continue
-                type_ = next((local_name(t.tag) for t in v
-                              if local_name(t.tag) in ("Real", "Integer", "Boolean", "String", "Enumeration")), None)
+                element = next((t for t in v
+                                if local_name(t.tag) in ("Real", "Integer", "Boolean", "String", "Enumeration")), None)
+                type_ = local_name(element.tag) if element is not None else None
+                unit = None
+                if element is not None:
+                    unit = element.get("unit") or type_units.get(element.get("declaredType"))
                 self.variables.append(Variable(v.get("name", ""), type_, v.get("causality", "local"),
-                                               v.get("variability", "continuous"), v.get("initial")))
+                                               v.get("variability", "continuous"), v.get("initial"), unit))
         self.by_name = {v.name: v for v in self.variables}
 
 
@@ -158,6 +169,13 @@ class Target:
                     raise SweepError("the component \"%s\" has no variable \"%s\"" % (instance, variable))
                 return v
         raise SweepError("there is no component \"%s\" (in \"%s\")" % (instance, name))
+
+    def unit(self, name):
+        """The unit of a variable by its name in the result (None when it has none or is unknown)."""
+        try:
+            return self.variable(name).unit
+        except SweepError:
+            return None
 
     def output_names(self):
         """The result's columns after `time`: every output that is not a String."""
