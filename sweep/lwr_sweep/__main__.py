@@ -43,9 +43,9 @@ def parse_arguments(argv):
         passthrough = []
     p = argparse.ArgumentParser(
         prog="scripts/sweep", epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
-        description="Runs a parameter sweep or Monte-Carlo study of a system (lwr-cosim run) or one FMU "
-                    "(lwr-cosim run-single) on Dask: each run is lwr-cosim on one variant in its own temporary "
-                    "directory, on a local cluster or any running Dask cluster.")
+        description="Runs a parameter sweep or Monte-Carlo study of a system (lwr-cosim run) or one FMU\n"
+                    "(lwr-cosim run-single) on Dask: each run is lwr-cosim on one variant in its own\n"
+                    "temporary directory, on a local cluster or any running Dask cluster (docs/sweeps.md).")
     p.add_argument("target", metavar="SYSTEM.ssd|MODEL.fmu")
     p.add_argument("--study", required=True, metavar="STUDY.csv|STUDY.toml",
                    help="a table of runs (CSV: a column per parameter, a row per run) or a generator (TOML: "

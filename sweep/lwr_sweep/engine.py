@@ -34,6 +34,8 @@ TASKS_AHEAD_PER_THREAD = 4
 MIN_TASKS_IN_FLIGHT = 64
 # How often a run that a worker's shutdown stopped is given to the cluster again.
 MAX_REQUEUES = 3
+# Seconds between rewrites of runs.csv during a sweep (the journal has every run at once).
+TABLE_PERIOD = 60.0
 
 
 class Interrupted(Exception):
@@ -165,36 +167,56 @@ def _run(todo, files, config, digest, output, study, scheduler, workers, log, st
             return max(MIN_TASKS_IN_FLIGHT, TASKS_AHEAD_PER_THREAD * threads[0])
 
         def submit_more():
+            batch = []
             limit = in_flight_limit()
-            while pending and len(in_flight) < limit:
-                index, params = pending.pop()
+            while pending and len(in_flight) + len(batch) < limit:
+                batch.append(pending.pop())
+            if not batch:
+                return
+            keys = []
+            for index, _ in batch:
                 attempt = requeued.get(index, 0)
-                key = "%s-run-%d" % (plugin_name, index) + ("-%d" % attempt if attempt else "")
-                future = client.submit(worker_module.run_variant, plugin_name, index, params, key=key, retries=1,
-                                       pure=False)
+                keys.append("%s-run-%d" % (plugin_name, index) + ("-%d" % attempt if attempt else ""))
+            # One message to the scheduler for the lot.
+            futures = client.map(worker_module.run_variant, [plugin_name] * len(batch), [i for i, _ in batch],
+                                 [p for _, p in batch], key=keys, retries=1, pure=False)
+            for future, (index, params) in zip(futures, batch):
                 in_flight[future.key] = (future, index, params)
-                completed.add(future)
+            completed.update(futures)
+
+        def outcome(future, gathered, index, params):
+            if future.key in gathered:
+                return gathered[future.key]
+            try:
+                return future.result()
+            except KilledWorker as error:
+                return failed_record(index, params, "every worker that ran it died (%d times; Dask's KilledWorker)"
+                                     % error.allowed_failures)
+            except Exception as error:  # an error of the worker, not of the run (that is a record)
+                return failed_record(index, params, "%s: %s" % (type(error).__name__, error))
 
         ready = time.monotonic()
         timing["startup_seconds"] = ready - began
         submit_more()
         progress.start()
-        for future in completed:
-            _, index, params = in_flight.pop(future.key)
+        table_written = time.monotonic()
+        for batch in completed.batches():
+            # The records of what finished together come in one gather.
+            finished = [f for f in batch if f.status == "finished"]
             try:
-                record = future.result()
-            except KilledWorker as error:
-                record = failed_record(index, params, "every worker that ran it died (%d times; Dask's KilledWorker)"
-                                       % error.allowed_failures)
-            except Exception as error:  # an error of the worker, not of the run (that is a record)
-                record = failed_record(index, params, "%s: %s" % (type(error).__name__, error))
-            future.release()
-            if record["status"] == "interrupted" and requeued.get(index, 0) < MAX_REQUEUES:
-                # Stopped by a worker's shutdown (its plugin's teardown) or by a signal to its
-                # process group: not done, so it goes to the cluster again.
-                requeued[index] = requeued.get(index, 0) + 1
-                pending.append((index, params))
-            else:
+                gathered = dict(zip([f.key for f in finished], client.gather(finished))) if finished else {}
+            except Exception:
+                gathered = {}
+            for future in batch:
+                _, index, params = in_flight.pop(future.key)
+                record = outcome(future, gathered, index, params)
+                future.release()
+                if record["status"] == "interrupted" and requeued.get(index, 0) < MAX_REQUEUES:
+                    # Stopped by a worker's shutdown (its plugin's teardown) or by a signal to its
+                    # process group: not done, so it goes to the cluster again.
+                    requeued[index] = requeued.get(index, 0) + 1
+                    pending.append((index, params))
+                    continue
                 if record["status"] == "interrupted":
                     record["status"] = "failed"
                     record["error"] += " (%d times)" % (MAX_REQUEUES + 1)
@@ -204,6 +226,10 @@ def _run(todo, files, config, digest, output, study, scheduler, workers, log, st
                     progress.message("sweep: run %d failed (%s): %s" % (
                         index, ", ".join("%s=%s" % (n, v) for n, v in params), record["error"]))
             submit_more()
+            if time.monotonic() - table_written > TABLE_PERIOD:
+                # runs.csv is current to within a minute while a long sweep goes on.
+                output.write_table(study)
+                table_written = time.monotonic()
         timing["run_seconds"] = time.monotonic() - ready
         progress.stop()
         return True
