@@ -77,6 +77,8 @@ def read_study(path):
         line = raw[:error.start].count(b"\n") + 1
         column = error.start - (raw.rfind(b"\n", 0, error.start) + 1) + 1
         raise StudyError(path, line, column, "not UTF-8 text") from None
+    if text.startswith("\ufeff"):
+        text = text[1:]  # the byte order mark a spreadsheet may write; columns count without it
     if path.endswith(".toml"):
         return generate(path, text)
     return read_table(path, text)
