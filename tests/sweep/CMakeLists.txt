@@ -2,7 +2,7 @@
 # separate processes on 127.0.0.1, the default local cluster, a killed worker, a failing variant,
 # an interrupt and its rerun, and the study files. Python on Debian's python3 (which has
 # python3-dask and python3-distributed from scripts/setup); each ctest entry runs one unittest
-# case and reports Skipped (exit 77) only where Dask cannot be imported. About 40 s in all.
+# case and reports Skipped (exit 77) only where Dask cannot be imported. About a minute in all.
 set(sweep_python /usr/bin/python3)
 if(NOT EXISTS ${sweep_python})
   find_program(sweep_python python3)

@@ -286,12 +286,18 @@ class ClusterMatchesDirect(unittest.TestCase):
 
 class WorkerKilled(unittest.TestCase):
     """One of the two workers is killed (SIGKILL to its process group) while it runs a variant:
-    its runs are made by the other worker and the sweep loses none."""
+    its runs are made by the other worker and the sweep loses none. At the same moment the
+    client's system, FMU and lwr-cosim binary are moved away: the runs after it show that the
+    workers use only what was sent to them."""
 
     def test_killed_worker_loses_no_run(self):
         require_dask(self)
         folder = work_dir("worker_killed")
-        system = write_system(os.path.join(folder, "client"))
+        client_dir = os.path.join(folder, "client")
+        system = write_system(client_dir)
+        os.makedirs(os.path.join(client_dir, "bin"))
+        lwr_cosim = os.path.join(client_dir, "bin", "lwr-cosim")
+        shutil.copy2(OPTIONS.lwr_cosim, lwr_cosim)
         values = ["%.2f" % (0.05 * (k + 1)) for k in range(20)]
         study = write(os.path.join(folder, "study.csv"), "msd.x0\n" + "\n".join(values) + "\n")
         # About 0.1 s of CPU per run, so that a run is going whenever the worker is killed.
@@ -304,12 +310,13 @@ class WorkerKilled(unittest.TestCase):
             self.assertIsNotNone(victim)
             log = open(os.path.join(folder, "sweep.log"), "w")
             sweep = subprocess.Popen([SWEEP, system, "--study", study, "-o", out, "--scheduler", cluster.address,
-                                      "--lwr-cosim", OPTIONS.lwr_cosim, "--final", "msd.x", "--no-plot", "--"] +
+                                      "--lwr-cosim", lwr_cosim, "--final", "msd.x", "--no-plot", "--"] +
                                      options, stdout=log, stderr=subprocess.STDOUT, env=sweep_env())
             # Wait until some runs are finished and w2 is inside a run (its run directory exists).
             journal = os.path.join(out, "journal.jsonl")
             deadline = time.monotonic() + 120
             running = []
+            finished = 0
             while time.monotonic() < deadline and sweep.poll() is None:
                 finished = open(journal).read().count("\n") if os.path.exists(journal) else 0
                 running = glob.glob(os.path.join(cluster.worker_dirs["w2"], "**", "lwr-sweep-*", "run-*"),
@@ -319,10 +326,13 @@ class WorkerKilled(unittest.TestCase):
                 time.sleep(0.02)
             self.assertTrue(running, "w2 was never seen running a variant")
             in_w2 = sorted(int(os.path.basename(r).split("-")[1]) for r in running)
+            os.rename(client_dir, client_dir + ".away")
             cluster.kill("w2")
             self.assertEqual(sweep.wait(timeout=180), 0, open(os.path.join(folder, "sweep.log")).read())
+            os.rename(client_dir + ".away", client_dir)
             table = read_table(os.path.join(out, "runs.csv"))
             self.assertEqual([r["status"] for r in table], ["ok"] * 20, table)
+            self.assertLess(finished, 15, "most runs were made after the client's files had gone")
             for index in in_w2:
                 # The run w2 was in the middle of was made again, by w1.
                 self.assertNotEqual(table[index]["worker"], victim)
