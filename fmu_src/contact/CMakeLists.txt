@@ -6,6 +6,7 @@ add_library(lwr_contact STATIC
   src/bounds.cpp
   src/collide.cpp
   src/contact_law.cpp
+  src/contact_slot.cpp
   src/scene_reader.cpp
   src/world.cpp
 )

@@ -16,13 +16,19 @@
 //            (exactly the arm FMU's link[k].t, .f inputs)
 //            1000 + b + 7..9  body[k].contacts, .penetration, .normal_force
 //            2001..2005 contacts, max_penetration, total_normal_force, elastic_energy, dissipated_power
-//   parameters 3001..3005 the contact law (tunable), 3011 scene (fixed)
+//            4001..4005 contact_law.* (the law's parameters, for a body that integrates it)
+//            5000 + 100 (k - 1) + 10 (m - 1) + 1..10  body[k].contact[m].depth, .point[1..3],
+//                  .normal[1..3], .other_velocity[1..3]: contact slot m of body k
+//                  (lwr/contact/contact_slot.hpp; the arm FMU's link[k].contact[m] inputs)
+//            2006 unslotted_contacts
+//   parameters 3001..3005 the contact law (tunable), 3006 speculative_margin, 3011 scene (fixed)
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
 #include <sstream>
 
+#include "lwr/contact/contact_slot.hpp"
 #include "lwr/contact/scene.hpp"
 #include "lwr/contact/world.hpp"
 #include "lwr/fmu/model.hpp"
@@ -59,12 +65,21 @@ struct Values {
   double total_normal_force = 0.0;
   double elastic_energy = 0.0;
   double dissipated_power = 0.0;
+  // outputs: the contact slots and the law, for a body that integrates the contacts itself
+  double slot_depth[kBodies][contact::kContactSlots] = {};
+  double slot_point[kBodies][contact::kContactSlots][3] = {};
+  double slot_normal[kBodies][contact::kContactSlots][3] = {};
+  double slot_other_velocity[kBodies][contact::kContactSlots][3] = {};
+  double law_out[5] = {};
+  std::int32_t unslotted_contacts = 0;
   // parameters: the contact law
   double stiffness = 1e6;
   double exponent = 1.0;
   double damping = 1.0;
   double friction_coefficient = 0.5;
   double friction_velocity = 1e-3;
+  /// Shapes closer than this give speculative slots [m] (contacts that may begin in a step).
+  double speculative_margin = 0.005;
 };
 static_assert(std::is_trivially_copyable_v<Values>);
 
@@ -127,6 +142,39 @@ class ContactWorldModel final : public fmu::Model {
     t.real("dissipated_power", 2005, &v.dissipated_power).output().declared_type("Power").depends_on(inputs)
         .description("power dissipated by contact damping and friction, >= 0");
 
+    const char* law_names[] = {"stiffness", "exponent", "damping", "friction_coefficient", "friction_velocity"};
+    const char* law_units[] = {"", "", "s/m", "", ""};
+    for (int i = 0; i < 5; ++i) {
+      auto b = t.real(std::string("contact_law.") + law_names[i], 4001 + i, &v.law_out[i]).output().depends_on({});
+      if (law_units[i][0] != '\0') b.unit(law_units[i]);
+      if (i == 4) b.declared_type("Velocity");
+      b.description(std::string("the contact law's ") + law_names[i] + " (the parameter), for a body that integrates the contacts itself");
+    }
+    for (int k = 1; k <= kBodies; ++k)
+      for (int m = 1; m <= contact::kContactSlots; ++m) {
+        const auto base = static_cast<fmu::ValueReference>(5000 + 100 * (k - 1) + 10 * (m - 1));
+        const std::string slot = body_variable(k, ("contact[" + std::to_string(m) + "]").c_str());
+        const std::string of = " of contact slot " + std::to_string(m) + " of body " + std::to_string(k);
+        t.real(slot + ".depth", base + 1, &v.slot_depth[k - 1][m - 1]).output().declared_type("Position").depends_on(inputs)
+            .description("overlap (> 0) or minus the gap (<= 0)" + of + ", deepest first");
+        for (int i = 1; i <= 3; ++i)
+          t.real(slot + ".point[" + std::to_string(i) + "]", base + 1 + i, &v.slot_point[k - 1][m - 1][i - 1]).output()
+              .declared_type("Position").depends_on(inputs)
+              .description("contact point" + of + ", fixed to the body, in its CoM frame, axis " + std::to_string(i));
+        for (int i = 1; i <= 3; ++i)
+          t.real(slot + ".normal[" + std::to_string(i) + "]", base + 4 + i, &v.slot_normal[k - 1][m - 1][i - 1]).output()
+              .depends_on(inputs)
+              .description("unit normal" + of + " towards the body, in the world (zero: slot empty), axis " + std::to_string(i));
+        for (int i = 1; i <= 3; ++i)
+          t.real(slot + ".other_velocity[" + std::to_string(i) + "]", base + 7 + i, &v.slot_other_velocity[k - 1][m - 1][i - 1])
+              .output().declared_type("Velocity").depends_on(inputs)
+              .description("velocity of the other side's point" + of + ", in the world, axis " + std::to_string(i));
+      }
+    t.integer("unslotted_contacts", 2006, &v.unslotted_contacts).output().discrete().depends_on(inputs)
+        .description("contacts (touching or speculative) that found no slot: held in the plain wrench over a step");
+    t.real("speculative_margin", 3006, &v.speculative_margin).parameter().tunable().declared_type("Position").min(0.0)
+        .start(0.005).description("shapes closer than this fill contact slots before they touch (contacts that may begin within a step)");
+
     t.real("contact_stiffness", 3001, &v.stiffness).parameter().tunable().min(0.0).start(1e6)
         .description("Hunt-Crossley stiffness k [N/m^n]: normal force k d^n (1 + c dd/dt) at depth d");
     t.real("contact_exponent", 3002, &v.exponent).parameter().tunable().min(1.0).start(1.0)
@@ -163,6 +211,7 @@ class ContactWorldModel final : public fmu::Model {
       if (!world_->scene().body(k + 1)) continue;  // empty slots are not read
       motions_[k] = motion_of(k);
     }
+    world_->set_speculative_margin(v.speculative_margin);
     world_->evaluate(motions_, law());
     for (int k = 0; k < kBodies; ++k) {
       const contact::BodyContacts& b = world_->bodies()[k];
@@ -179,6 +228,7 @@ class ContactWorldModel final : public fmu::Model {
     v.total_normal_force = world_->total_normal_force();
     v.elastic_energy = world_->elastic_energy();
     v.dissipated_power = world_->dissipated_power();
+    write_slots();
     if (logger_.enabled("logContacts")) log_contacts();
   }
 
@@ -252,6 +302,29 @@ class ContactWorldModel final : public fmu::Model {
     m.w_C = physics::Vec3(v.w[k][0], v.w[k][1], v.w[k][2]);
     m.v_C = physics::Vec3(v.v[k][0], v.v[k][1], v.v[k][2]);
     return m;
+  }
+
+  void write_slots() {
+    Values& v = values_;
+    const contact::ContactLaw l = law();
+    const double law_values[] = {l.stiffness, l.exponent, l.damping, l.friction_coefficient, l.friction_velocity};
+    std::copy(std::begin(law_values), std::end(law_values), v.law_out);
+    v.unslotted_contacts = 0;
+    contact::ContactSlot slots[contact::kContactSlots];
+    for (int k = 0; k < kBodies; ++k) {
+      if (world_->scene().body(k + 1))
+        v.unslotted_contacts += contact::fill_contact_slots(*world_, motions_, k + 1, slots, contact::kContactSlots);
+      else
+        for (auto& s : slots) s = contact::ContactSlot{};
+      for (int m = 0; m < contact::kContactSlots; ++m) {
+        v.slot_depth[k][m] = slots[m].depth;
+        for (int i = 0; i < 3; ++i) {
+          v.slot_point[k][m][i] = slots[m].point_C[i];
+          v.slot_normal[k][m][i] = slots[m].normal_W[i];
+          v.slot_other_velocity[k][m][i] = slots[m].other_velocity_W[i];
+        }
+      }
+    }
   }
 
   void log_contacts() {

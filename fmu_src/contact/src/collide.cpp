@@ -7,14 +7,15 @@
 
 namespace lwr::contact {
 
-void collide_with_plane(const Pose& X_WP, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out) {
+void collide_with_plane(const Pose& X_WP, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out,
+                        double margin) {
   const Vec3 n_W = X_WP.R.col(2);  // outward normal of the half-space
   const double offset = n_W.dot(X_WP.p);
   // A feature point x_W of b's surface below the plane: a contact at the midpoint between it
   // and the plane's surface.
   const auto feature = [&](const Vec3& x_W) {
     const double depth = offset - n_W.dot(x_W);
-    if (depth > 0.0) out.push_back({x_W + 0.5 * depth * n_W, n_W, depth});
+    if (depth > -margin) out.push_back({x_W + 0.5 * depth * n_W, n_W, depth});
   };
   const Vec3 down_B = X_WB.R.transpose() * -n_W;  // the plane's inward normal, in B
   switch (b.type) {
@@ -51,8 +52,9 @@ void collide_with_plane(const Pose& X_WP, const Shape& b, const Pose& X_WB, std:
   }
 }
 
-void collide(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out) {
-  if (a.type == Shape::Type::plane) return collide_with_plane(X_WA, b, X_WB, out);
+void collide(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out,
+             double margin) {
+  if (a.type == Shape::Type::plane) return collide_with_plane(X_WA, b, X_WB, out, margin);
   if (b.type == Shape::Type::plane) throw std::invalid_argument("collide: the plane must be the first shape");
   // A sphere and a box in closed form (either way round: the normal flips, the midpoint stays);
   // every other pair by GJK/EPA.
@@ -65,7 +67,7 @@ void collide(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB,
   } else {
     p = signed_distance(a, X_WA, b, X_WB);
   }
-  if (p.distance < 0.0) out.push_back({0.5 * (p.point_A_W + p.point_B_W), p.normal_W, -p.distance});
+  if (p.distance < margin) out.push_back({0.5 * (p.point_A_W + p.point_B_W), p.normal_W, -p.distance});
 }
 
 }  // namespace lwr::contact

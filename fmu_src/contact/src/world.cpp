@@ -1,6 +1,7 @@
 #include "lwr/contact/world.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -96,9 +97,16 @@ World::World(Scene scene) : scene_(std::move(scene)) {
   }
   points_.resize(points);
   contacts_.reserve(points);
+  speculative_.reserve(points);
   scratch_.reserve(16);
   last_X_WC_.resize(slots);
   moved_.assign(slots, 1);
+}
+
+void World::set_speculative_margin(double margin) {
+  if (!(margin >= 0.0 && std::isfinite(margin))) throw std::invalid_argument("World: the speculative margin must be >= 0");
+  if (margin != margin_) evaluated_ = false;  // pairs kept from the last call used the old one
+  margin_ = margin;
 }
 
 void World::evaluate(const std::vector<BodyMotion>& motions, const ContactLaw& law) {
@@ -121,6 +129,8 @@ void World::evaluate(const std::vector<BodyMotion>& motions, const ContactLaw& l
   // once this one has finished.
   evaluated_ = false;
   contacts_.clear();
+  speculative_.clear();
+  const double bounds_margin = kBoundsMargin + margin_;
   max_depth_ = total_normal_force_ = elastic_energy_ = dissipated_power_ = 0.0;
   narrow_phase_count_ = unchanged_pair_count_ = 0;
 
@@ -152,11 +162,11 @@ void World::evaluate(const std::vector<BodyMotion>& motions, const ContactLaw& l
       const Pose X_W_ball_b{Mat3::Identity(), sphere_centre_W_[g.body_b - 1]};
       if (g.body_a == 0) {
         const std::size_t a = pairs_[g.first_pair].shape_a;
-        g.separating_axis = separating_axis(shapes_[a].shape, X_WS_[a], ball_b, X_W_ball_b, kBoundsMargin, g.separating_axis);
+        g.separating_axis = separating_axis(shapes_[a].shape, X_WS_[a], ball_b, X_W_ball_b, bounds_margin, g.separating_axis);
         apart = !g.separating_axis.isZero(0.0);
       } else {
         apart = (sphere_centre_W_[g.body_b - 1] - sphere_centre_W_[g.body_a - 1]).norm() >
-                sphere_radius_[g.body_b - 1] + sphere_radius_[g.body_a - 1] + kBoundsMargin;
+                sphere_radius_[g.body_b - 1] + sphere_radius_[g.body_a - 1] + bounds_margin;
       }
       // Then each pair: bounding spheres (a plane has none), then the closed-form gaps along
       // the candidate axes, the last separating one first; the narrow phase for the rest.
@@ -170,18 +180,18 @@ void World::evaluate(const std::vector<BodyMotion>& motions, const ContactLaw& l
         const Pose& X_WA = X_WS_[pair.shape_a];
         const Pose& X_WB = X_WS_[pair.shape_b];
         if (a.shape.type != Shape::Type::plane &&
-            (X_WB.p - X_WA.p).norm() > a.bounding_radius + b.bounding_radius + kBoundsMargin)
+            (X_WB.p - X_WA.p).norm() > a.bounding_radius + b.bounding_radius + bounds_margin)
           continue;
         // A pair that touched at the last call (no axis kept it apart) most likely still does:
         // straight to the narrow phase, which decides in any case.
         const bool touched = pair.separating_axis.isZero(0.0) && touched_before;
         if (!touched) {
-          pair.separating_axis = separating_axis(a.shape, X_WA, b.shape, X_WB, kBoundsMargin, pair.separating_axis);
+          pair.separating_axis = separating_axis(a.shape, X_WA, b.shape, X_WB, bounds_margin, pair.separating_axis);
           if (!pair.separating_axis.isZero(0.0)) continue;
         }
         ++narrow_phase_count_;
         scratch_.clear();
-        collide(a.shape, X_WA, b.shape, X_WB, scratch_);
+        collide(a.shape, X_WA, b.shape, X_WB, scratch_, margin_);
         if (scratch_.size() > pair.capacity) throw std::logic_error("World: more contact points than a pair can have");
         std::copy(scratch_.begin(), scratch_.end(), points_.begin() + static_cast<std::ptrdiff_t>(pair.first_point));
         pair.point_count = scratch_.size();
@@ -191,6 +201,10 @@ void World::evaluate(const std::vector<BodyMotion>& motions, const ContactLaw& l
       const Pair& pair = pairs_[p];
       for (std::size_t i = 0; i < pair.point_count; ++i) {
         const ContactPoint& c = points_[pair.first_point + i];
+        if (!(c.depth > 0.0)) {
+          speculative_.push_back({g.body_a, g.obstacle_a, g.body_b, c, ContactForce{}});
+          continue;
+        }
         const Vec3 v_rel = point_velocity(g.body_b, c.point_W) - point_velocity(g.body_a, c.point_W);
         const ContactForce f = contact_force(law, c.depth, c.normal_W, v_rel);
         apply(g.body_b, c.point_W, f.force_on_B, c, f.normal_force);

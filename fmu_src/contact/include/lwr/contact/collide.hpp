@@ -17,14 +17,21 @@ namespace lwr::contact {
 struct ContactPoint {
   Vec3 point_W = Vec3::Zero();    ///< midway between the two surfaces, in the world frame [m]
   Vec3 normal_W = Vec3::UnitZ();  ///< unit, from A towards B: the direction B is pushed in
-  double depth = 0.0;             ///< overlap along the normal, > 0 [m]
+  /// overlap along the normal [m]: > 0; or, for a point within the speculative margin of
+  /// collide(), minus the gap (<= 0)
+  double depth = 0.0;
 };
 
 /// Appends to `out` the contact points of shape a (posed by X_WA) with shape b (X_WB); none
-/// when they are apart. `a` may be a plane, `b` may not.
-void collide(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out);
+/// when they are apart. `a` may be a plane, `b` may not. With a speculative `margin` [m] > 0,
+/// the points of shapes less than that apart are given too, with depth minus their gap: where
+/// a contact may begin within the next communication step (the arm integrates the contact law
+/// along its step from these points; see the ContactWorld FMU's contact slots).
+void collide(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out,
+             double margin = 0.0);
 
 /// The contact points of shape b with the half-space of a plane whose frame is X_WP.
-void collide_with_plane(const Pose& X_WP, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out);
+void collide_with_plane(const Pose& X_WP, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out,
+                        double margin = 0.0);
 
 }  // namespace lwr::contact

@@ -61,10 +61,18 @@ class World {
   /// Slots without a body in the scene are not read.
   void evaluate(const std::vector<BodyMotion>& motions, const ContactLaw& law);
 
+  /// Shapes closer than this [m] give speculative contacts (speculative()): no force, but where
+  /// a contact may begin within the next step. 0 (the default): none.
+  void set_speculative_margin(double margin);
+  double speculative_margin() const { return margin_; }
+
   const Scene& scene() const { return scene_; }
   /// Per body slot (slot k at [k-1]); zero for empty slots.
   const std::vector<BodyContacts>& bodies() const { return bodies_; }
   const std::vector<ContactRecord>& contacts() const { return contacts_; }
+  /// The pairs within the speculative margin that do not touch (depth <= 0, minus the gap;
+  /// force zero), from the same evaluation.
+  const std::vector<ContactRecord>& speculative() const { return speculative_; }
   double max_depth() const { return max_depth_; }
   double total_normal_force() const { return total_normal_force_; }
   /// Energy stored in the contacts' springs [J].
@@ -119,6 +127,8 @@ class World {
   std::vector<Group> groups_;
   std::vector<BodyContacts> bodies_;
   std::vector<ContactRecord> contacts_;
+  std::vector<ContactRecord> speculative_;
+  double margin_ = 0.0;
   std::vector<ContactPoint> scratch_;
   std::vector<Pose> last_X_WC_;           ///< per body slot, the pose of the last evaluation
   std::vector<char> moved_;               ///< per body slot: pose not bit for bit the last one
