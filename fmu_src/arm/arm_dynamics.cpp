@@ -1,6 +1,9 @@
 #include "arm_dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace lwr::arm {
 
@@ -17,12 +20,128 @@ ArmDynamics::ArmDynamics(physics::SerialChain chain)
       K_(physics::MatrixX::Zero(chain_.dof(), chain_.dof())),
       A_(chain_.dof(), chain_.dof()),
       llt_(chain_.dof()),
-      rhs_qd_(chain_.dof()) {}
+      rhs_qd_(chain_.dof()) {
+  const int n = chain_.dof();
+  slots.resize(n);
+  p0_.resize(n);
+  slot_wrench_.resize(n);
+  offset_.resize(n);
+  applied_.resize(n);
+  J_link_.resize(6, n);
+  J_point_.resize(3, n);
+  a_.resize(n);
+}
 
-int ArmDynamics::set_jacobian_point(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& x) {
+void ArmDynamics::begin_step(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  const int n = chain_.dof();
+  slots_active_ = false;
+  for (const auto& link_slots : slots)
+    for (const contact::ContactSlot& s : link_slots) slots_active_ = slots_active_ || s.active();
+  if (!slots_active_) return;
+  if (const std::string why = law.check(); !why.empty())
+    throw std::invalid_argument("the contact slots' law (contact_law.*) is unusable: " + why);
+  t0_ = t;
+  physics::forward_kinematics(chain_, ws_, x.head(n), x.tail(n));
+  for (int k = 0; k < n; ++k) {
+    const physics::Pose X = physics::com_pose(chain_, ws_, k);
+    for (int m = 0; m < contact::kContactSlots; ++m) p0_[k][m] = X.transform_point(slots[k][m].point_C);
+  }
+  slot_wrenches(t, false);
+  for (int k = 0; k < n; ++k) {
+    offset_[k].moment = wrenches[k].moment - slot_wrench_[k].moment;
+    offset_[k].force = wrenches[k].force - slot_wrench_[k].force;
+  }
+}
+
+void ArmDynamics::save_step_start(double* out) const {
+  *out++ = slots_active_ ? 1.0 : 0.0;
+  *out++ = t0_;
+  for (int k = 0; k < chain_.dof(); ++k) {
+    for (const physics::Vec3& p : p0_[k]) out = std::copy(p.data(), p.data() + 3, out);
+    out = std::copy(offset_[k].moment.data(), offset_[k].moment.data() + 3, out);
+    out = std::copy(offset_[k].force.data(), offset_[k].force.data() + 3, out);
+  }
+}
+
+void ArmDynamics::restore_step_start(const double* in) {
+  slots_active_ = *in++ != 0.0;
+  t0_ = *in++;
+  for (int k = 0; k < chain_.dof(); ++k) {
+    for (physics::Vec3& p : p0_[k]) {
+      std::copy(in, in + 3, p.data());
+      in += 3;
+    }
+    std::copy(in, in + 3, offset_[k].moment.data());
+    std::copy(in + 3, in + 6, offset_[k].force.data());
+    in += 6;
+  }
+}
+
+const std::vector<physics::Wrench>& ArmDynamics::applied_wrenches(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (!slots_active_) return wrenches;
+  const int n = chain_.dof();
+  physics::forward_kinematics(chain_, ws_, x.head(n), x.tail(n));
+  slot_wrenches(t, false);
+  for (int k = 0; k < n; ++k) {
+    applied_[k].moment = offset_[k].moment + slot_wrench_[k].moment;
+    applied_[k].force = offset_[k].force + slot_wrench_[k].force;
+  }
+  return applied_;
+}
+
+void ArmDynamics::point_jacobian(const physics::Vec3& r_C) {
+  // The point's velocity in C is v + omega x r = (J_v - [r]x J_omega) qd.
+  J_point_.noalias() = J_link_.bottomRows(3) - physics::skew(r_C) * J_link_.topRows(3);
+}
+
+void ArmDynamics::slot_wrenches(double t, bool jacobian) {
+  const int n = chain_.dof();
+  for (int k = 0; k < n; ++k) {
+    physics::Wrench& W = slot_wrench_[k];
+    W.moment.setZero();
+    W.force.setZero();
+    bool any = false;
+    for (const contact::ContactSlot& s : slots[k]) any = any || s.active();
+    if (!any) continue;
+    const physics::Pose X = physics::com_pose(chain_, ws_, k);
+    const physics::Twist T = physics::com_twist(chain_, ws_, k);
+    bool jacobian_done = false;
+    for (int m = 0; m < contact::kContactSlots; ++m) {
+      const contact::ContactSlot& s = slots[k][m];
+      if (!s.active()) continue;
+      const contact::SlotContact c = contact::slot_contact(law, s, p0_[k][m], t - t0_, X, T.angular, T.linear);
+      if (!(c.depth > 0.0)) continue;
+      // The force at the slot's point, as a wrench about the CoM in C.
+      const physics::Vec3 F_C = X.R.transpose() * c.force.force_on_B;
+      W.force += F_C;
+      W.moment += s.point_C.cross(F_C);
+      if (!jacobian || c.force.normal_force <= 0.0) continue;
+      if (!jacobian_done) {
+        physics::link_jacobian(chain_, ws_, k, J_link_);
+        jacobian_done = true;
+      }
+      // The point's velocity in C is J_v qd + omega x r = (J_v - [r]x J_omega) qd.
+      point_jacobian(s.point_C);
+      const physics::Vec3 n_C = X.R.transpose() * s.normal_W;
+      a_.noalias() = J_point_.transpose() * n_C;  // d depth / d q = -a
+      K_.noalias() += c.normal_stiffness * (a_ * a_.transpose());
+      D_.noalias() += c.normal_damping * (a_ * a_.transpose());
+      // Friction as a damper in the tangent plane: J^T (I - n n^T) J = J^T J - a a^T.
+      D_.noalias() += c.friction_damping * (J_point_.transpose() * J_point_);
+      D_.noalias() -= c.friction_damping * (a_ * a_.transpose());
+      has_stiffness_ = true;
+    }
+  }
+}
+
+int ArmDynamics::set_jacobian_point(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
   const int n = chain_.dof();
   physics::crba(chain_, ws_, x.head(n), M_);
   has_stiffness_ = false;
+  if (slots_active_) {
+    D_.setZero();
+    K_.setZero();
+  }
   for (int j = 0; j < n; ++j) {
     const physics::Joint& joint = chain_.joints[j];
     const double q = x[j], qd = x[n + j];
@@ -34,10 +153,15 @@ int ArmDynamics::set_jacobian_point(double /*t*/, const Eigen::Ref<const Eigen::
     K_(j, j) = in_wall ? joint.limit.stiffness : 0.0;
     has_stiffness_ = has_stiffness_ || in_wall;
   }
+  if (slots_active_) {
+    // The contacts' springs, dampers and friction, through each point's Jacobian.
+    physics::forward_kinematics(chain_, ws_, x.head(n), x.tail(n));
+    slot_wrenches(t, true);
+  }
   return 0;
 }
 
-double ArmDynamics::stiff_rate(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& x) {
+double ArmDynamics::stiff_rate(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
   const int n = chain_.dof();
   double fastest = 0.0;
   for (int j = 0; j < n; ++j) {
@@ -49,6 +173,35 @@ double ArmDynamics::stiff_rate(double /*t*/, const Eigen::Ref<const Eigen::Vecto
     double rate = damping * inverse_inertia;
     if (in_wall) rate = std::max(rate, std::sqrt(joint.limit.stiffness * inverse_inertia));
     fastest = std::max(fastest, rate);
+  }
+  if (!slots_active_) return fastest;
+  // A contact on the joints' articulated inertias: its inverse mass along a direction u of the
+  // point taken as sum_j (J_j . u)^2 / D_j.
+  physics::forward_kinematics(chain_, ws_, x.head(n), x.tail(n));
+  for (int k = 0; k < n; ++k) {
+    bool jacobian_done = false;
+    const physics::Pose X = physics::com_pose(chain_, ws_, k);
+    const physics::Twist T = physics::com_twist(chain_, ws_, k);
+    for (int m = 0; m < contact::kContactSlots; ++m) {
+      const contact::ContactSlot& s = slots[k][m];
+      if (!s.active()) continue;
+      const contact::SlotContact c = contact::slot_contact(law, s, p0_[k][m], t - t0_, X, T.angular, T.linear);
+      if (c.force.normal_force <= 0.0) continue;
+      if (!jacobian_done) {
+        physics::link_jacobian(chain_, ws_, k, J_link_);
+        jacobian_done = true;
+      }
+      point_jacobian(s.point_C);
+      const physics::Vec3 n_C = X.R.transpose() * s.normal_W;
+      double normal_inverse_mass = 0.0, tangent_inverse_mass = 0.0;
+      for (int j = 0; j < n; ++j) {
+        const double along = J_point_.col(j).dot(n_C);
+        normal_inverse_mass += along * along * ws_.D_inverse[j];
+        tangent_inverse_mass += (J_point_.col(j).squaredNorm() - along * along) * ws_.D_inverse[j];
+      }
+      fastest = std::max({fastest, std::sqrt(std::max(0.0, c.normal_stiffness) * normal_inverse_mass),
+                          c.normal_damping * normal_inverse_mass, c.friction_damping * tangent_inverse_mass});
+    }
   }
   return fastest;
 }
@@ -82,22 +235,23 @@ int ArmDynamics::solve(Eigen::Ref<Eigen::VectorXd> b) {
   return 0;
 }
 
-int ArmDynamics::derivatives(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& x,
+int ArmDynamics::derivatives(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
                              Eigen::Ref<Eigen::VectorXd> xdot) {
   const int n = chain_.dof();
   const auto q = x.head(n);
   const auto qd = x.tail(n);
+  const physics::Wrench* f_ext = slots_active_ ? applied_wrenches(t, x).data() : wrenches.data();
   physics::passive_torques(chain_, q, qd, tau_total_);
   tau_total_ += tau;
-  physics::aba(chain_, ws_, q, qd, tau_total_, wrenches.data(), qdd_);
+  physics::aba(chain_, ws_, q, qd, tau_total_, f_ext, qdd_);
   xdot.head(n) = qd;
   xdot.tail(n) = qdd_;
   return 0;
 }
 
-double ArmDynamics::fastest_joint_rate(const Eigen::Ref<const Eigen::VectorXd>& x, int& joint) {
+double ArmDynamics::fastest_joint_rate(double t, const Eigen::Ref<const Eigen::VectorXd>& x, int& joint) {
   const int n = chain_.dof();
-  derivatives(0.0, x, xdot_);  // fills the articulated inertias of ws_ at x
+  derivatives(t, x, xdot_);  // fills the articulated inertias of ws_ at x
   double fastest = 0.0;
   joint = 0;
   for (int j = 0; j < n; ++j) {
@@ -120,10 +274,11 @@ double ArmDynamics::fastest_joint_rate(const Eigen::Ref<const Eigen::VectorXd>& 
   return fastest;
 }
 
-EnergyFlows ArmDynamics::energy_flows(const Eigen::Ref<const Eigen::VectorXd>& x) {
+EnergyFlows ArmDynamics::energy_flows(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
   const int n = chain_.dof();
   const auto q = x.head(n);
   const auto qd = x.tail(n);
+  const std::vector<physics::Wrench>& applied = applied_wrenches(t, x);
   physics::forward_kinematics(chain_, ws_, q, qd);
   EnergyFlows e;
   const physics::JointEffects effects = physics::passive_torques(chain_, q, qd, tau_total_);
@@ -131,7 +286,7 @@ EnergyFlows ArmDynamics::energy_flows(const Eigen::Ref<const Eigen::VectorXd>& x
   e.potential = physics::potential_energy(chain_, ws_);
   e.wall = effects.wall_energy;
   e.power_joint_torques = tau.dot(qd);
-  for (int i = 0; i < n; ++i) e.power_collision += physics::power(wrenches[i], physics::com_twist(chain_, ws_, i));
+  for (int i = 0; i < n; ++i) e.power_collision += physics::power(applied[i], physics::com_twist(chain_, ws_, i));
   e.power_friction = effects.friction_dissipation;
   e.power_walls = effects.wall_dissipation;
   return e;

@@ -5,12 +5,22 @@
 // State x = (q, qd): joint positions [rad] then rates [rad/s]. Inputs, held over a
 // communication step: joint torques tau [N.m] and one wrench per link, applied at the link's
 // CoM and expressed in its CoM frame (moment [N.m], force [N]).
+//
+// Contact slots (lwr/contact/contact_slot.hpp): where the contact world hands over its contact
+// points, the contact law is integrated along the step instead of held. The wrench on link k
+// at a state x within the step is then
+//   W_k(x) = W_k,input + [W_k,slots(x) - W_k,slots(x0)],
+// the held input corrected by how the slots' forces changed since the step's start x0. When
+// the slots hold every contact of the link, W_k,input = W_k,slots(x0) up to rounding and this
+// is the slots' force itself; what the slots do not hold stays held.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Cholesky>
 
+#include "lwr/contact/contact_slot.hpp"
 #include "lwr/integrator/ode_system.h"
 #include "lwr/physics/dynamics.hpp"
 
@@ -63,6 +73,24 @@ class ArmDynamics final : public integrator::OdeSystem {
   /// Held inputs (the FMU writes them before each step).
   physics::VectorX tau;
   std::vector<physics::Wrench> wrenches;
+  /// Per link, its contact slots (empty ones are inactive), and the law they follow.
+  std::vector<std::array<contact::ContactSlot, contact::kContactSlots>> slots;
+  contact::ContactLaw law;
+
+  /// At the start of a step at (t, x), after the inputs above were written: the slots' points
+  /// and forces there, which the corrections above are taken from. Throws std::invalid_argument
+  /// when an active slot's law is unusable.
+  void begin_step(double t, const Eigen::Ref<const Eigen::VectorXd>& x);
+  /// What begin_step() left (the step's start time, the slots' points and the wrench offsets),
+  /// as plain numbers for the FMU state: step_start_size() of them.
+  std::size_t step_start_size() const { return 2 + chain_.dof() * (3 * contact::kContactSlots + 6); }
+  void save_step_start(double* out) const;
+  void restore_step_start(const double* in);
+  /// Whether a slot is active (then the wrenches depend on the state within the step).
+  bool has_contact_slots() const { return slots_active_; }
+  /// The wrench on each link at (t, x) within the step (the held input where no slot is
+  /// active); runs forward kinematics at x.
+  const std::vector<physics::Wrench>& applied_wrenches(double t, const Eigen::Ref<const Eigen::VectorXd>& x);
 
   /// The fastest rate [1/s] at which joint j's own dynamics can evolve at x, from its
   /// articulated inertia D_j (the inertia the joint moves with its parent held): the angular
@@ -70,10 +98,11 @@ class ArmDynamics final : public integrator::OdeSystem {
   /// (viscous + coulomb / velocity_scale + wall damping) / D_j. An explicit fixed-step method
   /// is unstable when step x rate exceeds its stability bound. Returns the rate of the fastest
   /// joint and sets `joint` to it.
-  double fastest_joint_rate(const Eigen::Ref<const Eigen::VectorXd>& x, int& joint);
+  double fastest_joint_rate(double t, const Eigen::Ref<const Eigen::VectorXd>& x, int& joint);
 
-  /// Forward kinematics at x, then the energies and port powers there.
-  EnergyFlows energy_flows(const Eigen::Ref<const Eigen::VectorXd>& x);
+  /// Forward kinematics at x, then the energies and port powers there (the collision power with
+  /// the wrenches applied at (t, x)).
+  EnergyFlows energy_flows(double t, const Eigen::Ref<const Eigen::VectorXd>& x);
 
  private:
   physics::SerialChain chain_;
@@ -81,6 +110,20 @@ class ArmDynamics final : public integrator::OdeSystem {
   physics::VectorX tau_total_;
   physics::VectorX qdd_;
   Eigen::VectorXd xdot_;  ///< scratch of fastest_joint_rate()
+
+  /// The slots' wrenches at (t, x) into slot_wrench_, after forward kinematics at x. With
+  /// `jacobian`, their stiffness and damping are added to K_ and D_.
+  void slot_wrenches(double t, bool jacobian);
+
+  bool slots_active_ = false;
+  double t0_ = 0.0;  ///< start of the step [s]
+  std::vector<std::array<physics::Vec3, contact::kContactSlots>> p0_;  ///< slot points at the start
+  std::vector<physics::Wrench> slot_wrench_, offset_, applied_;
+  physics::MatrixX J_link_;  ///< scratch: a link's Jacobian
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J_point_;  ///< scratch: a point's, in its link's C
+  physics::VectorX a_;
+  /// J_point_ for the point r_C (in C) of the link whose Jacobian is in J_link_.
+  void point_jacobian(const physics::Vec3& r_C);
 
   // The approximate Jacobian at the step's start and its factorisation.
   physics::MatrixX M_, D_, K_, A_;

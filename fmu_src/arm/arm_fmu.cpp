@@ -6,8 +6,12 @@
 //   inputs   1..42   link[k].t[1..3], link[k].f[1..3], k = 1..7: collision wrench at link k's CoM
 //                    in its CoM frame, moment then force, link 1 first (the report's order)
 //            43..49  tau[1..7] joint torques
+//            1901..1905  contact_law.*; 2000 + 100 (k - 1) + 10 (m - 1) + 1..10 link[k].contact[m]
+//                    .depth, .point[1..3], .normal[1..3], .other_velocity[1..3]: contact slots,
+//                    integrated along the step (the ContactWorld's body[k].contact[m] outputs)
 //   outputs  101..   q[j], 111.. qd[j]; 200 + 20 (k-1) + (1..13) link[k].p, .quat, .w, .v;
-//            401..407 flange.p, flange.quat; 501.. energies, 511.. powers; 601 rhs_evaluations
+//            401..407 flange.p, flange.quat; 501.. energies, 511.. powers; 601 rhs_evaluations;
+//            701 + 6 (k - 1) + 0..5 link[k].port_t[1..3], .port_f[1..3]: the wrench applied
 //   parameters 1001.. (friction, limit walls, gravity, payload, solver, robot description)
 #include <cmath>
 #include <cstdint>
@@ -17,6 +21,7 @@
 #include "arm_dynamics.hpp"
 #include "lwr/fmu/model.hpp"
 #include "lwr/fmu/model_description.hpp"
+#include "lwr/contact/contact_slot.hpp"
 #include "lwr/integrator/integrator.h"
 
 #ifndef LWR_ARM_JOINTS
@@ -52,6 +57,9 @@ constexpr double kDefaultAbsoluteTolerance = 1e-7;
 constexpr int kStateGroup = 0;
 constexpr int kLinkGroup = 1;
 constexpr int kEnergyGroup = 2;
+constexpr int kPortGroup = 3;
+
+constexpr int kSlots = contact::kContactSlots;
 
 /// Every value of the variable table. Only doubles and 32-bit integers: no padding surprises
 /// in the saved bytes (checked below).
@@ -60,6 +68,12 @@ struct Values {
   double link_moment[kJoints][3] = {};  ///< [N.m] at the CoM, in the CoM frame
   double link_force[kJoints][3] = {};   ///< [N]
   double tau[kJoints] = {};             ///< [N.m]
+  double slot_depth[kJoints][kSlots] = {};  ///< contact slots (lwr/contact/contact_slot.hpp)
+  double slot_point[kJoints][kSlots][3] = {};
+  double slot_normal[kJoints][kSlots][3] = {};
+  double slot_other_velocity[kJoints][kSlots][3] = {};
+  /// contact_law.*: stiffness, exponent, damping, friction coefficient, friction velocity
+  double law[5] = {1e6, 1.0, 1.0, 0.5, 1e-3};
   // outputs (q, qd are also the start state: initial exact)
   double q[kJoints] = {};
   double qd[kJoints] = {};
@@ -71,6 +85,8 @@ struct Values {
   double flange_quat[4] = {};
   double kinetic_energy = 0.0, potential_energy = 0.0, wall_energy = 0.0, total_energy = 0.0;
   double power_joint_torques = 0.0, power_collision_wrenches = 0.0, power_friction = 0.0, power_limit_walls = 0.0;
+  double port_moment[kJoints][3] = {};  ///< the wrench applied at the end of the step [N.m], [N]
+  double port_force[kJoints][3] = {};
   // parameters
   double damping[kJoints] = {};
   double coulomb[kJoints] = {};
@@ -141,6 +157,40 @@ class ArmModel final : public fmu::Model {
     }
     t.real_array("tau", 6 * kJoints + 1, v.tau, kJoints).input().declared_type("Torque").start(0.0)
         .description("joint torque of the actuator, about the joint axis");
+    {
+      const char* names[] = {"stiffness", "exponent", "damping", "friction_coefficient", "friction_velocity"};
+      const char* what[] = {"Hunt-Crossley stiffness k [N/m^n]", "Hunt-Crossley exponent n", "Hunt-Crossley damping c [s/m]",
+                            "Coulomb friction coefficient mu", "sliding speed of the friction regularisation [m/s]"};
+      for (int i = 0; i < 5; ++i) {
+        auto b = t.real(std::string("contact_law.") + names[i], 1901 + i, &v.law[i]).input().start(v.law[i])
+                     .description(std::string(what[i]) + " of the contact slots (the ContactWorld's contact_law outputs)");
+        if (i == 1) b.min(1.0);
+        if (i == 2 || i == 3 || i == 0) b.min(0.0);
+        if (i == 2) b.unit("s/m");
+        if (i == 4) b.declared_type("Velocity").min(1e-9);
+      }
+      for (int k = 1; k <= kJoints; ++k)
+        for (int m = 1; m <= kSlots; ++m) {
+          const auto base = static_cast<fmu::ValueReference>(2000 + 100 * (k - 1) + 10 * (m - 1));
+          const std::string slot = "link[" + std::to_string(k) + "].contact[" + std::to_string(m) + "]";
+          const std::string of = " of contact slot " + std::to_string(m) + " of link " + std::to_string(k);
+          t.real(slot + ".depth", base + 1, &v.slot_depth[k - 1][m - 1]).input().declared_type("Position").start(0.0)
+              .description("overlap (> 0) or minus the gap" + of + " at the communication point");
+          for (int i = 1; i <= 3; ++i)
+            t.real(slot + ".point[" + std::to_string(i) + "]", base + 1 + i, &v.slot_point[k - 1][m - 1][i - 1]).input()
+                .declared_type("Position").start(0.0)
+                .description("contact point" + of + ", fixed to the link, in its CoM frame, axis " + std::to_string(i));
+          for (int i = 1; i <= 3; ++i)
+            t.real(slot + ".normal[" + std::to_string(i) + "]", base + 4 + i, &v.slot_normal[k - 1][m - 1][i - 1]).input()
+                .start(0.0)
+                .description("unit normal" + of + " towards the link, in the world (zero: slot empty), axis " + std::to_string(i));
+          for (int i = 1; i <= 3; ++i)
+            t.real(slot + ".other_velocity[" + std::to_string(i) + "]", base + 7 + i,
+                   &v.slot_other_velocity[k - 1][m - 1][i - 1])
+                .input().declared_type("Velocity").start(0.0)
+                .description("velocity of the other side's point" + of + ", in the world, axis " + std::to_string(i));
+        }
+    }
 
     t.real_array("q", 101, v.q, kJoints).output().exact().declared_type("Angle").start(0.0).depends_on({})
         .description("joint angle; its start value is the initial state");
@@ -195,6 +245,19 @@ class ArmModel final : public fmu::Model {
         .description("power dissipated by the joint-limit walls' dampers, >= 0");
     t.integer("rhs_evaluations", 601, &v.rhs_evaluations).output().discrete().depends_on({})
         .description("forward-dynamics evaluations of the last communication step");
+    for (int k = 1; k <= kJoints; ++k) {
+      const auto base = static_cast<fmu::ValueReference>(701 + 6 * (k - 1));
+      for (int i = 1; i <= 3; ++i)
+        t.real(link_name(k, "port_t", i), base + i - 1, &v.port_moment[k - 1][i - 1]).output().group(kPortGroup)
+            .declared_type("Torque").depends_on(wrench_names)
+            .description("moment acting on link " + std::to_string(k) + " about its CoM at the end of the step (the held " +
+                         "input, with contact slots integrated along the step), CoM frame axis " + std::to_string(i));
+      for (int i = 1; i <= 3; ++i)
+        t.real(link_name(k, "port_f", i), base + 3 + i - 1, &v.port_force[k - 1][i - 1]).output().group(kPortGroup)
+            .declared_type("Force").depends_on(wrench_names)
+            .description("force acting on link " + std::to_string(k) + " at its CoM at the end of the step, CoM frame axis " +
+                         std::to_string(i));
+    }
 
     t.real_array("damping", 1001, v.damping, kJoints).parameter().tunable().declared_type("RotationalDamping").min(0.0)
         .starts(default_friction(false)).description("viscous joint friction (identified on the real arm)");
@@ -265,18 +328,20 @@ class ArmModel final : public fmu::Model {
     if (!dynamics_) return;  // before initialisation there is no robot yet: outputs keep their start
     apply_parameters();
     if (started_) {
-      write_outputs(integrator_->state(), groups);
+      write_outputs(integrator_->time(), integrator_->state(), groups);
       return;
     }
     for (int j = 0; j < kJoints; ++j) {
       start_state_[j] = values_.q[j];
       start_state_[kJoints + j] = values_.qd[j];
     }
-    write_outputs(start_state_, groups);
+    dynamics_->begin_step(start_time_, start_state_);  // the slots' offsets: the inputs themselves
+    write_outputs(start_time_, start_state_, groups);
   }
 
   StepResult do_step(double t, double h) override {
     apply_parameters();
+    dynamics_->begin_step(t, integrator_->state());
     last_step_ = h;
     const integrator::AdvanceResult r = integrator_->advance(t + h);
     values_.rhs_evaluations = static_cast<std::int32_t>(r.rhs_evaluations);
@@ -314,6 +379,10 @@ class ArmModel final : public fmu::Model {
       out.write(snapshot_.step_hint);
       out.write_reals(snapshot_.x.data(), snapshot_.x.size());
       out.write(snapshot_.statistics);
+      out.write(static_cast<std::int32_t>(snapshot_.phase));
+      step_start_.resize(dynamics_->step_start_size());
+      dynamics_->save_step_start(step_start_.data());
+      out.write_reals(step_start_.data(), step_start_.size());
     }
   }
 
@@ -339,8 +408,14 @@ class ArmModel final : public fmu::Model {
     s.x.resize(2 * kJoints);
     in.read_reals(s.x.data(), s.x.size());
     s.statistics = in.read<integrator::Statistics>();
+    s.phase = in.read<std::int32_t>();
     load_chain();
     apply_parameters();
+    step_start_.resize(dynamics_->step_start_size());
+    in.read_reals(step_start_.data(), step_start_.size());
+    for (double value : step_start_)
+      if (!std::isfinite(value)) throw fmu::StateFormatError("the contact slots' step start is not finite");
+    dynamics_->restore_step_start(step_start_.data());
     const integrator::Settings settings = solver_settings();
     if (!integrator_ || integrator_->settings().method != settings.method ||
         integrator_->settings().relative_tolerance != settings.relative_tolerance ||
@@ -375,7 +450,7 @@ class ArmModel final : public fmu::Model {
     if (integrator::is_adaptive(method)) return std::nullopt;
     const double bound = method == Method::rk4 ? 2.5 : 1.0;
     int joint = 0;
-    const double rate = dynamics_->fastest_joint_rate(integrator_->state(), joint);
+    const double rate = dynamics_->fastest_joint_rate(t, integrator_->state(), joint);
     const double step = std::min(values_.fixed_step, last_step_);
     if (step * rate <= bound) return std::nullopt;
     std::ostringstream msg;
@@ -434,11 +509,20 @@ class ArmModel final : public fmu::Model {
       dynamics_->tau[j] = v.tau[j];
       dynamics_->wrenches[j].moment = physics::Vec3(v.link_moment[j][0], v.link_moment[j][1], v.link_moment[j][2]);
       dynamics_->wrenches[j].force = physics::Vec3(v.link_force[j][0], v.link_force[j][1], v.link_force[j][2]);
+      for (int m = 0; m < kSlots; ++m) {
+        contact::ContactSlot& slot = dynamics_->slots[j][m];
+        slot.depth = v.slot_depth[j][m];
+        slot.point_C = physics::Vec3(v.slot_point[j][m][0], v.slot_point[j][m][1], v.slot_point[j][m][2]);
+        slot.normal_W = physics::Vec3(v.slot_normal[j][m][0], v.slot_normal[j][m][1], v.slot_normal[j][m][2]);
+        slot.other_velocity_W =
+            physics::Vec3(v.slot_other_velocity[j][m][0], v.slot_other_velocity[j][m][1], v.slot_other_velocity[j][m][2]);
+      }
     }
+    dynamics_->law = contact::ContactLaw{v.law[0], v.law[1], v.law[2], v.law[3], v.law[4]};
     chain.gravity = physics::Vec3(v.gravity[0], v.gravity[1], v.gravity[2]);
   }
 
-  void write_outputs(const Eigen::Ref<const Eigen::VectorXd>& x, std::uint32_t groups) {
+  void write_outputs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, std::uint32_t groups) {
     Values& v = values_;
     for (int j = 0; j < kJoints; ++j) {
       v.q[j] = x[j];
@@ -446,8 +530,16 @@ class ArmModel final : public fmu::Model {
     }
     const bool links = (groups & (1u << kLinkGroup)) != 0;
     const bool energies = (groups & (1u << kEnergyGroup)) != 0;
+    if ((groups & (1u << kPortGroup)) != 0) {
+      const std::vector<physics::Wrench>& applied = dynamics_->applied_wrenches(t, x);
+      for (int k = 0; k < kJoints; ++k)
+        for (int i = 0; i < 3; ++i) {
+          v.port_moment[k][i] = applied[k].moment[i];
+          v.port_force[k][i] = applied[k].force[i];
+        }
+    }
     if (energies) {
-      const EnergyFlows e = dynamics_->energy_flows(x);  // runs forward kinematics at x
+      const EnergyFlows e = dynamics_->energy_flows(t, x);  // runs forward kinematics at x
       v.kinetic_energy = e.kinetic;
       v.potential_energy = e.potential;
       v.wall_energy = e.wall;
@@ -491,6 +583,7 @@ class ArmModel final : public fmu::Model {
   std::unique_ptr<integrator::Integrator> integrator_;
   Eigen::Matrix<double, 2 * kJoints, 1> start_state_;  ///< (q, qd) before initialisation
   mutable integrator::Snapshot snapshot_;  ///< reused by save_state, so saving does not allocate per call
+  mutable std::vector<double> step_start_;  ///< the same for ArmDynamics' step start
 };
 
 fmu::ModelInfo model_info() {
@@ -504,6 +597,7 @@ fmu::ModelInfo model_info() {
   info.author = "lwr-cosim";
   info.version = "1.0.0";
   info.needs_resources = true;
+  info.units = {{"s/m", fmu::BaseUnit{0, -1, 1}, {}}};
   info.real_types = {
       {"Angle", "joint angle", "Angle", "rad", "deg", {}, {}, {}},
       {"AngularVelocity", "angular velocity", "AngularVelocity", "rad/s", "deg/s", {}, {}, {}},

@@ -32,10 +32,17 @@ TEST(ArmInterface, InputsFollowTheReportsOrder) {
 
 TEST(ArmInterface, PosesAndTwistsDependOnTheStateOnly) {
   const ModelDescription& md = arm_description();
-  int pose_outputs = 0;
+  int pose_outputs = 0, port_outputs = 0;
   for (const auto& unknown : md.outputs) {
     const auto& v = md.variables.at(unknown.index - 1);
     EXPECT_EQ(v.causality, "output");
+    if (v.name.find(".port_") != std::string::npos) {
+      // The wrench applied through a link's port: the held wrench input, so a direct feedthrough.
+      ASSERT_TRUE(unknown.dependencies.has_value()) << v.name;
+      EXPECT_EQ(unknown.dependencies->size(), 42u) << v.name;
+      ++port_outputs;
+      continue;
+    }
     if (v.name.rfind("link[", 0) == 0 || v.name.rfind("q", 0) == 0 || v.name.rfind("flange", 0) == 0) {
       ASSERT_TRUE(unknown.dependencies.has_value()) << v.name;
       EXPECT_TRUE(unknown.dependencies->empty()) << v.name;
@@ -43,6 +50,7 @@ TEST(ArmInterface, PosesAndTwistsDependOnTheStateOnly) {
     }
   }
   EXPECT_EQ(pose_outputs, 7 * 13 + 14 + 7);
+  EXPECT_EQ(port_outputs, 7 * 6);
   EXPECT_EQ(md.variable("q[1]").initial, "exact");
   EXPECT_EQ(md.default_step_size, 0.001);
 }
