@@ -1,8 +1,9 @@
 """The arm FMU (LwrArm) driven through its FMI 2.0 Co-Simulation C API with ctypes.
 
-Only what the validation needs: load an unpacked FMU folder or an .fmu archive, set
-parameters and the start state by variable name, step with inputs held over each
-communication step (zero-order hold, as fmi2DoStep sees them), read outputs by name.
+Only what the validation and the tests need: load an unpacked FMU folder or an .fmu archive,
+set parameters (real, integer, string) and the start state by variable name, step with inputs
+held over each communication step (zero-order hold, as fmi2DoStep sees them), read outputs by
+name.
 Every fmi2 status is checked: anything but fmi2OK raises FmuError with the FMU's log.
 """
 
@@ -106,6 +107,7 @@ class ArmFmu:
                            ("fmi2SetReal", [comp, vrs, n, c.POINTER(c.c_double)]),
                            ("fmi2GetReal", [comp, vrs, n, c.POINTER(c.c_double)]),
                            ("fmi2SetInteger", [comp, vrs, n, c.POINTER(c.c_int)]),
+                           ("fmi2SetString", [comp, vrs, n, c.POINTER(c.c_char_p)]),
                            ("fmi2DoStep", [comp, c.c_double, c.c_double, c.c_int])]:
             f = getattr(L, name)
             f.restype = c.c_int
@@ -123,13 +125,17 @@ class ArmFmu:
         except KeyError as e:
             raise FmuError(f"the FMU has no variable {e}") from None
 
-    def start(self, t0, reals=None, integers=None, tolerance=None):
+    def start(self, t0, reals=None, integers=None, tolerance=None, strings=None):
         """Back to a fresh instance, then parameters and start values (name -> value; an
         enumeration may be given by its item name), and initialisation at time t0 [s]."""
         if not self._fresh:
             self._check(self._lib.fmi2Reset(self._c), "fmi2Reset")
         self._fresh = False
         self.messages.clear()
+        for name, value in (strings or {}).items():
+            vr = self.refs([name])
+            self._check(self._lib.fmi2SetString(self._c, vr, 1, (ctypes.c_char_p * 1)(value.encode())),
+                        f"fmi2SetString({name})")
         if reals:
             names = list(reals)
             self.set_real(self.refs(names), [reals[n] for n in names])

@@ -3,7 +3,7 @@
 The same model as lwr::physics (fmu_src/physics): a serial chain of rigid links, fixed joints
 folded into their parent body, gravity (0, 0, -9.81) m/s^2 in the world (= root link) frame.
 tests/identification checks rnea() here against lwr::physics::rnea to 1e-9 N m, so the
-identification fits the residual of the model the FMU integrates, not of a look-alike.
+identification fits the model the FMU integrates, not a look-alike.
 
 Frames: each moving body i has its URDF link frame L_i; joint i turns L_i about the unit
 axis a_i (in L_i) relative to the joint frame placed at the joint's <origin> in the parent.
@@ -35,10 +35,11 @@ class Joint:
 
 @dataclass
 class Body:
-    name: str
+    name: str              # the URDF link of the moving joint; the body frame is its link frame
     mass: float            # [kg]
     com: np.ndarray        # [m] centre of mass, in the body's link frame
     inertia_com: np.ndarray  # [kg m^2] about the CoM, in the link frame's axes
+    links: list = field(default_factory=list)  # URDF links with an <inertial> folded into it (fixed joints)
 
 
 @dataclass
@@ -150,11 +151,11 @@ def read_urdf(path):
     body_name = roots[0]
     R_body_link, p_body_link = np.eye(3), np.zeros(3)  # pose of the current link in the body frame
     link = roots[0]
-    pending = []  # (mass, com, inertia) folded into the current body
+    pending = []  # (mass, com, inertia, link name) folded into the current body
     while True:
         if links.get(link) is not None:
             mass, c, I = links[link]
-            pending.append((mass, R_body_link @ c + p_body_link, R_body_link @ I @ R_body_link.T))
+            pending.append((mass, R_body_link @ c + p_body_link, R_body_link @ I @ R_body_link.T, link))
         kids = children.get(link, [])
         if len(kids) > 1:
             raise DescriptionError(f"{path}: the chain branches at link '{link}'")
@@ -203,18 +204,18 @@ def read_urdf(path):
 
 def _combine(name, parts, where):
     """One rigid body from point masses with inertias about their CoMs (parallel axis theorem)."""
-    mass = sum(m for m, _, _ in parts)
+    mass = sum(m for m, _, _, _ in parts)
     if not mass > 0.0:
         raise DescriptionError(f"{where}: a moving body needs an <inertial> with a positive mass")
-    com = sum(m * c for m, c, _ in parts) / mass
+    com = sum(m * c for m, c, _, _ in parts) / mass
     I = np.zeros((3, 3))
-    for m, c, Ic in parts:
+    for m, c, Ic, _ in parts:
         d = c - com
         I += Ic + m * (np.dot(d, d) * np.eye(3) - np.outer(d, d))
-    return Body(name=name, mass=mass, com=com, inertia_com=I)
+    return Body(name=name, mass=mass, com=com, inertia_com=I, links=[link for _, _, _, link in parts])
 
 
-def _rotation_about(axis, q):
+def rotation_about(axis, q):
     """Rotations by angles q (shape (n,)) about one unit axis: shape (n, 3, 3) (Rodrigues)."""
     K = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
     s, c = np.sin(q)[:, None, None], np.cos(q)[:, None, None]
@@ -224,7 +225,7 @@ def _rotation_about(axis, q):
 def rnea(chain, q, qd, qdd, gravity=GRAVITY_W):
     """Inverse dynamics tau = M(q) qdd + C(q, qd) qd + g(q) [N m], per sample.
     q, qd, qdd: shape (n, dof) [rad, rad/s, rad/s^2]; gravity [m/s^2] in the world frame.
-    Friction is not included (see friction_torque())."""
+    Friction is not included (see friction.py)."""
     q, qd, qdd = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (q, qd, qdd))
     n, dof = q.shape
     if dof != chain.dof or qd.shape != q.shape or qdd.shape != q.shape:
@@ -238,7 +239,7 @@ def rnea(chain, q, qd, qdd, gravity=GRAVITY_W):
     a = np.tile(-np.asarray(gravity, dtype=float), (n, 1))
     R_list, F_list, N_list = [], [], []
     for i, (joint, body) in enumerate(zip(chain.joints, chain.bodies)):
-        R = joint.R_parent_joint @ _rotation_about(joint.axis, q[:, i])  # R_{parent, i}, (n, 3, 3)
+        R = joint.R_parent_joint @ rotation_about(joint.axis, q[:, i])  # R_{parent, i}, (n, 3, 3)
         p = joint.p_parent_joint
         # a of the new origin, still in parent axes, then everything into body i's axes.
         a_parent = a + cross(wd, p) + cross(w, cross(w, p))
@@ -272,10 +273,3 @@ def rnea(chain, q, qd, qdd, gravity=GRAVITY_W):
         tau[:, i] = nn @ chain.joints[i].axis
         f_child, n_child = f, nn
     return tau
-
-
-def friction_torque(qd, viscous, coulomb, velocity_scale):
-    """The torque friction takes from the joints, as the FMU models it (lwr::physics::JointFriction):
-    viscous * qd + coulomb * tanh(qd / velocity_scale) [N m]. The FMU's dynamics is
-    M qdd + h = tau_actuator - friction_torque(qd), so tau_actuator = rnea + friction_torque."""
-    return np.asarray(viscous) * qd + np.asarray(coulomb) * np.tanh(qd / velocity_scale)

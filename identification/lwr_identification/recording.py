@@ -1,5 +1,4 @@
-"""Recordings of joint motion in the LWR 4+ CSV format, and the small helpers the
-identification and validation scripts share.
+"""Recordings of joint motion in the LWR 4+ CSV format.
 
 A recording is a CSV file with a header row and one row per sample:
     t_s, q1..qN [rad], qd1..qN [rad/s], qdd1..qdd7 [rad/s^2], tau1..tauN [N m]
@@ -10,7 +9,6 @@ part before the first underscore. Joint order and sign convention are the URDF's
 import csv
 import math
 import os
-import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -107,25 +105,3 @@ def write_recording(path, t, q, qd, qdd, tau):
 def rms(x, axis=0):
     """Root mean square along an axis."""
     return np.sqrt(np.mean(np.square(x), axis=axis))
-
-
-def project_root():
-    """The repository root (this file is in scripts/)."""
-    return os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def default_urdf():
-    return os.path.join(project_root(), "resources", "kuka_lwr4plus.urdf")
-
-
-def default_recordings():
-    """measurements_1.csv and _2.csv in ../shared next to the clone (None when absent)."""
-    base = os.path.join(os.path.dirname(project_root()), "shared", "data", "lwr4plus-real")
-    paths = [os.path.join(base, f"measurements_{i}.csv") for i in (1, 2)]
-    return paths if all(os.path.isfile(p) for p in paths) else None
-
-
-def fail(message, status=1):
-    """Prints an error for the command line and exits with a non-zero status."""
-    print(f"{os.path.basename(sys.argv[0])}: error: {message}", file=sys.stderr)
-    sys.exit(status)
