@@ -35,7 +35,7 @@ double ArmDynamics::fastest_joint_rate(const Eigen::Ref<const Eigen::VectorXd>& 
     const physics::Joint& J = chain_.joints[j];
     const double q = x[j];
     const bool in_wall = J.limit.enabled && (q > J.limit.upper || q < J.limit.lower);
-    double damping = J.friction.viscous + (J.friction.coulomb > 0.0 ? J.friction.coulomb / J.friction.velocity_scale : 0.0);
+    double damping = J.friction.max_damping();
     double stiffness = 0.0;
     if (in_wall) {
       damping += J.limit.damping;

@@ -96,6 +96,44 @@ TEST(JointEffects, CoulombIsSmoothAndOpposesMotion) {
   EXPECT_NEAR(f.torque(std::atanh(0.5) * 0.01) + 0.5 * std::atanh(0.5) * 0.01, -1.0, 1e-12);
 }
 
+TEST(JointEffects, StribeckPeakDecaysToTheCoulombLevel) {
+  JointFriction f{0.5, 2.0, 0.01};
+  f.stribeck = 1.5;
+  f.stribeck_velocity = 0.1;
+  EXPECT_EQ(f.torque(0.0), 0.0);
+  // At break-away (tanh saturated, exp(-(qd/vs)^2) still ~1) the level is coulomb + stribeck ...
+  EXPECT_NEAR(f.torque(0.05), -(0.5 * 0.05 + (2.0 + 1.5 * std::exp(-0.25)) * std::tanh(5.0)), 1e-12);
+  // ... and well above the Stribeck velocity it is the viscous + Coulomb model.
+  JointFriction plain{0.5, 2.0, 0.01};
+  EXPECT_NEAR(f.torque(1.0), plain.torque(1.0), 1e-12);
+  EXPECT_NEAR(f.torque(-1.0), -f.torque(1.0), 1e-15);
+  // The peak: at 0.05 rad/s the friction is higher than at 0.3 rad/s although viscous grows.
+  EXPECT_GT(-f.torque(0.05), -f.torque(0.3));
+}
+
+TEST(JointEffects, FrictionDerivativeIsTheClosedFormOfTheSlope) {
+  // d tau / d qd in closed form against central differences, for viscous + Coulomb and with a
+  // Stribeck peak, at rates around the tanh and the Stribeck scales; and the bound max_damping().
+  JointFriction with_peak{0.3, 0.8, 0.05};
+  with_peak.stribeck = 1.1;
+  with_peak.stribeck_velocity = 0.1;
+  const JointFriction cases[] = {{0.5, 2.0, 0.01}, {0.0, 0.0, 0.01}, {1.2, 0.0, 0.02}, with_peak};
+  for (const JointFriction& f : cases) {
+    double largest = 0.0;
+    for (double qd = -0.6; qd <= 0.6; qd += 0.0007) {
+      const double h = 1e-6;
+      const double numeric = (f.torque(qd + h) - f.torque(qd - h)) / (2.0 * h);
+      EXPECT_NEAR(f.derivative(qd), numeric, 1e-6 * (1.0 + std::abs(numeric))) << qd;
+      EXPECT_LE(f.torque(qd) * qd, 0.0) << qd;  // it always dissipates
+      largest = std::max(largest, std::abs(f.derivative(qd)));
+    }
+    EXPECT_LE(largest, f.max_damping() * (1.0 + 1e-12));
+    EXPECT_GE(largest, 0.99 * (f.viscous + (f.coulomb + f.stribeck) / f.velocity_scale));  // attained at qd = 0
+  }
+  // With the peak the slope turns negative where it decays (the friction curve falls).
+  EXPECT_GT(with_peak.derivative(0.09), 0.0);
+}
+
 }  // namespace
 }  // namespace lwr::physics::testing
 

@@ -21,22 +21,61 @@
 
 namespace lwr::physics {
 
-/// Friction inside a joint: viscous damping plus Coulomb friction regularised with tanh, so the
-/// right-hand side of the ODE stays smooth:
-///   tau_friction = -(viscous * qd + coulomb * tanh(qd / velocity_scale)).
+/// Friction inside a joint: viscous damping, Coulomb friction and a Stribeck peak (friction
+/// higher at break-away than in steady sliding), regularised with tanh so that the right-hand
+/// side of the ODE stays smooth:
+///   tau_friction = -(viscous qd + (coulomb + stribeck exp(-(qd / stribeck_velocity)^2)) tanh(qd / velocity_scale)).
 /// Below |qd| = velocity_scale [rad/s] the Coulomb part behaves as a viscous damper of
-/// coulomb / velocity_scale, which is how a "stuck" joint creeps under a load below the
-/// friction level. The default 0.01 rad/s (0.6 deg/s) is below the speeds of interest of the arm
-/// and large enough that the damper it implies (coulomb/0.01) is not stiff for an explicit
-/// integrator at the millisecond scale.
+/// (coulomb + stribeck) / velocity_scale, which is how a "stuck" joint creeps under a load below
+/// the friction level. The default 0.01 rad/s (0.6 deg/s) is below the speeds of interest of the
+/// arm and large enough that the damper it implies (coulomb/0.01) is not stiff for an explicit
+/// integrator at the millisecond scale. The Stribeck peak (the real arm's joint 5 breaks away at
+/// about twice its sliding friction, docs/identification.md) decays over stribeck_velocity; with
+/// stribeck = 0 the model is viscous + Coulomb. Every term opposes the motion (tau qd <= 0).
 struct JointFriction {
-  double viscous = 0.0;           ///< [N.m.s/rad] or [N.s/m], >= 0
-  double coulomb = 0.0;           ///< [N.m] or [N], >= 0
-  double velocity_scale = 0.01;   ///< [rad/s] or [m/s], > 0
+  double viscous = 0.0;            ///< [N.m.s/rad] or [N.s/m], >= 0
+  double coulomb = 0.0;            ///< [N.m] or [N], >= 0
+  double velocity_scale = 0.01;    ///< [rad/s] or [m/s], > 0
+  double stribeck = 0.0;           ///< [N.m] or [N], >= 0: break-away friction above the Coulomb level
+  double stribeck_velocity = 0.1;  ///< [rad/s] or [m/s], > 0: rate over which the Stribeck peak decays
 
   /// Friction torque acting on the joint [N.m].
   double torque(double qd) const {
-    return -(viscous * qd + (coulomb != 0.0 ? coulomb * std::tanh(qd / velocity_scale) : 0.0));
+    const double level = sliding_level(qd);
+    return -(viscous * qd + (level != 0.0 ? level * std::tanh(qd / velocity_scale) : 0.0));
+  }
+
+  /// d torque / d qd [N.m.s/rad] in closed form (the Jacobian an implicit integrator needs):
+  ///   -(viscous + level (1 - tanh^2) / velocity_scale - 2 stribeck e qd tanh / stribeck_velocity^2)
+  /// with e = exp(-(qd / stribeck_velocity)^2), level = coulomb + stribeck e. It is <= 0 except
+  /// where the Stribeck peak falls off faster than the viscous term rises.
+  double derivative(double qd) const {
+    const double level = sliding_level(qd);
+    double d = viscous;
+    if (level != 0.0) {
+      const double th = std::tanh(qd / velocity_scale);
+      d += level * (1.0 - th * th) / velocity_scale;
+      if (stribeck != 0.0) {
+        const double u = qd / stribeck_velocity;
+        d -= 2.0 * stribeck * std::exp(-u * u) * u / stribeck_velocity * th;
+      }
+    }
+    return -d;
+  }
+
+  /// An upper bound of |d torque / d qd| over every rate [N.m.s/rad]: viscous +
+  /// (coulomb + stribeck) / velocity_scale + sqrt(2/e) stribeck / stribeck_velocity (the largest
+  /// slope of the Stribeck decay). The fixed-step solvers' stability check uses it.
+  double max_damping() const {
+    return viscous + (coulomb + stribeck) / velocity_scale + 0.8577638849607068 * stribeck / stribeck_velocity;
+  }
+
+ private:
+  /// The sliding friction level at a rate [N.m]: coulomb + stribeck exp(-(qd / stribeck_velocity)^2).
+  double sliding_level(double qd) const {
+    if (stribeck == 0.0) return coulomb;
+    const double u = qd / stribeck_velocity;
+    return coulomb + stribeck * std::exp(-u * u);
   }
 };
 
