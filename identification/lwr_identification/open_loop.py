@@ -44,7 +44,7 @@ from .recording import RecordingError, read_recording
 CONFIGURATIONS = ("reference", "identified", "fmu_default")
 DEFAULT_HORIZONS = (0.1, 0.25, 0.5)  # [s]
 # The descriptions as the FMU ships them in its resources/ folder (fmu_src/arm/CMakeLists.txt).
-FMU_RESOURCE = {"reference": "kuka_lwr4plus.urdf", "identified": "lwr4plus_identified.urdf"}
+FMU_RESOURCE = {"reference": "kuka_lwr4plus.urdf", "identified": "identified/lwr4plus_identified.urdf"}
 
 
 @dataclass
