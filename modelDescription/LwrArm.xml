@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table of LwrArm by its modelDescription generator; do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="LwrArm" guid="{c340a734-682a-971d-2503-15f0c5e1e86b}" description="KUKA LWR 4+ seven-axis arm: exact minimal-coordinate rigid-body dynamics of the serial-link port-based model (links and joints exchanging twists and wrenches), with joint friction and joint-limit walls, integrated by SUNDIALS (CVODE, ARKODE) or fixed-step Runge-Kutta." author="lwr-cosim" version="1.0.0" generationTool="lwr-cosim fmi2 glue" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="LwrArm" guid="{88521f5d-c706-8965-4e43-f6048db9f587}" description="KUKA LWR 4+ seven-axis arm: exact minimal-coordinate rigid-body dynamics of the serial-link port-based model (links and joints exchanging twists and wrenches), with joint friction and joint-limit walls, integrated by SUNDIALS (CVODE, ARKODE) or fixed-step Runge-Kutta." author="lwr-cosim" version="1.0.0" generationTool="lwr-cosim fmi2 glue" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="LwrArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -767,7 +767,7 @@
       <Real declaredType="Power"/>
     </ScalarVariable>
     <!-- 168 -->
-    <ScalarVariable name="power_friction" valueReference="513" description="power dissipated by joint friction (viscous and Coulomb), &gt;= 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power_friction" valueReference="513" description="power dissipated by joint friction (viscous, Coulomb, Stribeck), &gt;= 0" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Power"/>
     </ScalarVariable>
     <!-- 169 -->
@@ -780,7 +780,7 @@
     </ScalarVariable>
     <!-- 171 -->
     <ScalarVariable name="damping[1]" valueReference="1001" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="1.567"/>
+      <Real declaredType="RotationalDamping" min="0" start="1.808064"/>
     </ScalarVariable>
     <!-- 172 -->
     <ScalarVariable name="damping[2]" valueReference="1002" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
@@ -788,7 +788,7 @@
     </ScalarVariable>
     <!-- 173 -->
     <ScalarVariable name="damping[3]" valueReference="1003" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0"/>
+      <Real declaredType="RotationalDamping" min="0" start="0.13961"/>
     </ScalarVariable>
     <!-- 174 -->
     <ScalarVariable name="damping[4]" valueReference="1004" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
@@ -800,107 +800,139 @@
     </ScalarVariable>
     <!-- 176 -->
     <ScalarVariable name="damping[6]" valueReference="1006" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.476"/>
+      <Real declaredType="RotationalDamping" min="0" start="0.233465"/>
     </ScalarVariable>
     <!-- 177 -->
     <ScalarVariable name="damping[7]" valueReference="1007" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.138"/>
+      <Real declaredType="RotationalDamping" min="0" start="0.138812"/>
     </ScalarVariable>
     <!-- 178 -->
     <ScalarVariable name="coulomb[1]" valueReference="1011" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.439"/>
+      <Real declaredType="Torque" min="0" start="0.235428"/>
     </ScalarVariable>
     <!-- 179 -->
     <ScalarVariable name="coulomb[2]" valueReference="1012" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.58"/>
+      <Real declaredType="Torque" min="0" start="0.31534"/>
     </ScalarVariable>
     <!-- 180 -->
     <ScalarVariable name="coulomb[3]" valueReference="1013" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.631"/>
+      <Real declaredType="Torque" min="0" start="0.462779"/>
     </ScalarVariable>
     <!-- 181 -->
     <ScalarVariable name="coulomb[4]" valueReference="1014" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.257"/>
+      <Real declaredType="Torque" min="0" start="0.457496"/>
     </ScalarVariable>
     <!-- 182 -->
     <ScalarVariable name="coulomb[5]" valueReference="1015" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.854"/>
+      <Real declaredType="Torque" min="0" start="0.774149"/>
     </ScalarVariable>
     <!-- 183 -->
     <ScalarVariable name="coulomb[6]" valueReference="1016" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.115"/>
+      <Real declaredType="Torque" min="0" start="0.178525"/>
     </ScalarVariable>
     <!-- 184 -->
     <ScalarVariable name="coulomb[7]" valueReference="1017" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.033"/>
+      <Real declaredType="Torque" min="0" start="0.023796"/>
     </ScalarVariable>
     <!-- 185 -->
     <ScalarVariable name="coulomb_velocity_scale" valueReference="1020" description="rate below which Coulomb friction acts as a viscous damper (coulomb / scale)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularVelocity" min="1e-06" start="0.05"/>
     </ScalarVariable>
     <!-- 186 -->
+    <ScalarVariable name="stribeck[1]" valueReference="1071" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.589383"/>
+    </ScalarVariable>
+    <!-- 187 -->
+    <ScalarVariable name="stribeck[2]" valueReference="1072" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.328409"/>
+    </ScalarVariable>
+    <!-- 188 -->
+    <ScalarVariable name="stribeck[3]" valueReference="1073" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 189 -->
+    <ScalarVariable name="stribeck[4]" valueReference="1074" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.233443"/>
+    </ScalarVariable>
+    <!-- 190 -->
+    <ScalarVariable name="stribeck[5]" valueReference="1075" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="1.11899"/>
+    </ScalarVariable>
+    <!-- 191 -->
+    <ScalarVariable name="stribeck[6]" valueReference="1076" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0.023393"/>
+    </ScalarVariable>
+    <!-- 192 -->
+    <ScalarVariable name="stribeck[7]" valueReference="1077" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Torque" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 193 -->
+    <ScalarVariable name="stribeck_velocity" valueReference="1080" description="rate over which the Stribeck break-away friction decays" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="AngularVelocity" min="1e-06" start="0.1"/>
+    </ScalarVariable>
+    <!-- 194 -->
     <ScalarVariable name="limit_stiffness" valueReference="1021" description="stiffness of the joint-limit walls" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m/rad" min="0" start="1e+06"/>
     </ScalarVariable>
-    <!-- 187 -->
+    <!-- 195 -->
     <ScalarVariable name="limit_damping" valueReference="1022" description="damping of the joint-limit walls, acting only while moving into a wall" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDamping" min="0" start="300"/>
     </ScalarVariable>
-    <!-- 188 -->
+    <!-- 196 -->
     <ScalarVariable name="limits_enabled" valueReference="1023" description="1: joint-limit walls at the URDF limits; 0: no limits" causality="parameter" variability="tunable" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- 189 -->
+    <!-- 197 -->
     <ScalarVariable name="gravity[1]" valueReference="1031" description="gravity acceleration in the world frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 190 -->
+    <!-- 198 -->
     <ScalarVariable name="gravity[2]" valueReference="1032" description="gravity acceleration in the world frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 191 -->
+    <!-- 199 -->
     <ScalarVariable name="gravity[3]" valueReference="1033" description="gravity acceleration in the world frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="-9.81"/>
     </ScalarVariable>
-    <!-- 192 -->
+    <!-- 200 -->
     <ScalarVariable name="payload_mass" valueReference="1041" description="point mass carried at the flange" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 193 -->
+    <!-- 201 -->
     <ScalarVariable name="payload_com[1]" valueReference="1042" description="position of the payload in the flange frame" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Position" start="0"/>
     </ScalarVariable>
-    <!-- 194 -->
+    <!-- 202 -->
     <ScalarVariable name="payload_com[2]" valueReference="1043" description="position of the payload in the flange frame" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Position" start="0"/>
     </ScalarVariable>
-    <!-- 195 -->
+    <!-- 203 -->
     <ScalarVariable name="payload_com[3]" valueReference="1044" description="position of the payload in the flange frame" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Position" start="0"/>
     </ScalarVariable>
-    <!-- 196 -->
+    <!-- 204 -->
     <ScalarVariable name="solver" valueReference="1051" description="integration method inside the FMU" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" start="2"/>
     </ScalarVariable>
-    <!-- 197 -->
+    <!-- 205 -->
     <ScalarVariable name="relative_tolerance" valueReference="1052" description="relative tolerance of the adaptive solvers (fmi2SetupExperiment's tolerance overrides it)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-14" max="1" start="1e-06"/>
     </ScalarVariable>
-    <!-- 198 -->
+    <!-- 206 -->
     <ScalarVariable name="absolute_tolerance" valueReference="1053" description="absolute tolerance of the adaptive solvers [rad, rad/s]" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-16" start="1e-07"/>
     </ScalarVariable>
-    <!-- 199 -->
+    <!-- 207 -->
     <ScalarVariable name="fixed_step" valueReference="1054" description="step of the fixed-step solvers (rk4, euler)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-09" start="1e-04"/>
     </ScalarVariable>
-    <!-- 200 -->
+    <!-- 208 -->
     <ScalarVariable name="max_steps" valueReference="1055" description="most internal solver steps in one communication step before a Discard" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="100000"/>
     </ScalarVariable>
-    <!-- 201 -->
-    <ScalarVariable name="robot_description" valueReference="1061" description="URDF of the arm: relative to the FMU's resources folder, or an absolute path" causality="parameter" variability="fixed" initial="exact">
-      <String start="kuka_lwr4plus.urdf"/>
+    <!-- 209 -->
+    <ScalarVariable name="robot_description" valueReference="1061" description="URDF of the arm: relative to the FMU's resources folder (identified/lwr4plus_identified.urdf: identified on the real arm; kuka_lwr4plus.urdf: the reference, box-approximated inertias), or an absolute path" causality="parameter" variability="fixed" initial="exact">
+      <String start="identified/lwr4plus_identified.urdf"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

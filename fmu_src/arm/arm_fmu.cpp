@@ -37,6 +37,12 @@ constexpr int kJoints = LWR_ARM_JOINTS;
 /// Default joint-limit walls: stiff enough that the arm, released horizontally, stops within
 /// 2.4 mrad of its joint-2 limit (1e4 N.m/rad lets it sink 31 mrad in, 1e5 7 mrad), and damped
 /// so that it does not bounce; measured with tests/arm (ReleasedHorizontal...).
+/// The default robot description: inertial parameters identified on the real arm (held-out
+/// RMS torque errors 0.17-0.32 N.m against 0.22-0.59 N.m with the reference description's
+/// inertias, docs/identification.md); the reference resources/kuka_lwr4plus.urdf is in the
+/// FMU's resources/ too, a parameter away.
+constexpr const char* kDefaultDescription = "identified/lwr4plus_identified.urdf";
+
 constexpr double kDefaultWallStiffness = 1e6;  // [N.m/rad]
 constexpr double kDefaultWallDamping = 300.0;  // [N.m.s/rad]
 
@@ -68,6 +74,8 @@ struct Values {
   double damping[kJoints] = {};
   double coulomb[kJoints] = {};
   double coulomb_velocity_scale = 0.05;
+  double stribeck[kJoints] = {};
+  double stribeck_velocity = 0.1;
   double limit_stiffness = kDefaultWallStiffness;
   double limit_damping = kDefaultWallDamping;
   double gravity[3] = {0.0, 0.0, -9.81};
@@ -83,16 +91,19 @@ struct Values {
 };
 static_assert(std::is_trivially_copyable_v<Values>);
 
-/// Default joint friction, identified from the real arm: FloBaRoID KUKA/HW measurements_1 by
-/// scripts/identify_friction.py (bounded least squares on the inverse-dynamics residual,
-/// Coulomb with this FMU's tanh at 0.05 rad/s); provenance in
-/// resources/identified/lwr4plus_friction.json, the fit in docs/identification.md. On the other
-/// recording it lowers the RMS torque error per joint from 0.28-1.27 N.m to 0.24-0.63 N.m.
+/// Default joint friction, identified from the real arm together with the inertial parameters
+/// of resources/identified/lwr4plus_identified.urdf (the default robot description):
+/// FloBaRoID KUKA/HW measurements 1 and 2, the slower half of the samples fitted, by
+/// scripts/identify (viscous + Coulomb with this FMU's tanh at 0.05 rad/s + a Stribeck peak
+/// decaying over 0.1 rad/s); provenance and the errors on the held-out half in
+/// resources/identified/lwr4plus_identification.json, the fit in docs/identification.md.
 /// An interface built for another number of joints gets the mean of these on every joint.
-std::vector<double> default_friction(bool coulomb) {
-  static constexpr double kViscous[] = {1.567, 0.0, 0.0, 0.0, 0.0, 0.476, 0.138};      // [N.m.s/rad]
-  static constexpr double kCoulomb[] = {0.439, 0.580, 0.631, 0.257, 0.854, 0.115, 0.033};  // [N.m]
-  const double* v = coulomb ? kCoulomb : kViscous;
+enum class Term { viscous, coulomb, stribeck };
+std::vector<double> default_friction(Term term) {
+  static constexpr double kViscous[] = {1.808064, 0.0, 0.13961, 0.0, 0.0, 0.233465, 0.138812};   // [N.m.s/rad]
+  static constexpr double kCoulomb[] = {0.235428, 0.31534, 0.462779, 0.457496, 0.774149, 0.178525, 0.023796};   // [N.m]
+  static constexpr double kStribeck[] = {0.589383, 0.328409, 0.0, 0.233443, 1.11899, 0.023393, 0.0};  // [N.m]
+  const double* v = term == Term::viscous ? kViscous : term == Term::coulomb ? kCoulomb : kStribeck;
   if (kJoints == 7) return std::vector<double>(v, v + 7);
   double mean = 0.0;
   for (int j = 0; j < 7; ++j) mean += v[j] / 7.0;
@@ -183,19 +194,24 @@ class ArmModel final : public fmu::Model {
     t.real("power_collision_wrenches", 512, &v.power_collision_wrenches).output().declared_type("Power")
         .depends_on(wrench_names).description("power into the arm through the collision wrench ports");
     t.real("power_friction", 513, &v.power_friction).output().declared_type("Power").depends_on({})
-        .description("power dissipated by joint friction (viscous and Coulomb), >= 0");
+        .description("power dissipated by joint friction (viscous, Coulomb, Stribeck), >= 0");
     t.real("power_limit_walls", 514, &v.power_limit_walls).output().declared_type("Power").depends_on({})
         .description("power dissipated by the joint-limit walls' dampers, >= 0");
     t.integer("rhs_evaluations", 601, &v.rhs_evaluations).output().discrete().depends_on({})
         .description("forward-dynamics evaluations of the last communication step");
 
     t.real_array("damping", 1001, v.damping, kJoints).parameter().tunable().declared_type("RotationalDamping").min(0.0)
-        .starts(default_friction(false)).description("viscous joint friction (identified on the real arm)");
+        .starts(default_friction(Term::viscous)).description("viscous joint friction (identified on the real arm)");
     t.real_array("coulomb", 1011, v.coulomb, kJoints).parameter().tunable().declared_type("Torque").min(0.0)
-        .starts(default_friction(true))
+        .starts(default_friction(Term::coulomb))
         .description("Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)");
     t.real("coulomb_velocity_scale", 1020, &v.coulomb_velocity_scale).parameter().tunable().declared_type("AngularVelocity")
         .min(1e-6).start(0.05).description("rate below which Coulomb friction acts as a viscous damper (coulomb / scale)");
+    t.real_array("stribeck", 1071, v.stribeck, kJoints).parameter().tunable().declared_type("Torque").min(0.0)
+        .starts(default_friction(Term::stribeck))
+        .description("break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)");
+    t.real("stribeck_velocity", 1080, &v.stribeck_velocity).parameter().tunable().declared_type("AngularVelocity")
+        .min(1e-6).start(0.1).description("rate over which the Stribeck break-away friction decays");
     t.real("limit_stiffness", 1021, &v.limit_stiffness).parameter().tunable().unit("N.m/rad").min(0.0).start(kDefaultWallStiffness)
         .description("stiffness of the joint-limit walls");
     t.real("limit_damping", 1022, &v.limit_damping).parameter().tunable().declared_type("RotationalDamping").min(0.0)
@@ -218,8 +234,9 @@ class ArmModel final : public fmu::Model {
         .description("step of the fixed-step solvers (rk4, euler)");
     t.integer("max_steps", 1055, &v.max_steps).parameter().fixed().min(1).start(100000)
         .description("most internal solver steps in one communication step before a Discard");
-    t.string("robot_description", 1061, &robot_description_).parameter().fixed().start("kuka_lwr4plus.urdf")
-        .description("URDF of the arm: relative to the FMU's resources folder, or an absolute path");
+    t.string("robot_description", 1061, &robot_description_).parameter().fixed().start(kDefaultDescription)
+        .description("URDF of the arm: relative to the FMU's resources folder (identified/lwr4plus_identified.urdf: "
+                     "identified on the real arm; kuka_lwr4plus.urdf: the reference, box-approximated inertias), or an absolute path");
   }
 
   void setup_experiment(const fmu::Experiment& experiment) override {
@@ -234,6 +251,7 @@ class ArmModel final : public fmu::Model {
     for (double g : v.gravity)
       if (!std::isfinite(g)) return "gravity must be finite";
     if (!(v.coulomb_velocity_scale > 0.0)) return "coulomb_velocity_scale must be > 0";
+    if (!(v.stribeck_velocity > 0.0)) return "stribeck_velocity must be > 0";
     if (!integrator::method_from_int(v.solver)) return "solver " + std::to_string(v.solver) + " is not a known method";
     if (tolerance_ && !(*tolerance_ > 0.0 && *tolerance_ < 1.0)) return "the experiment's tolerance must be in (0, 1)";
     return std::nullopt;
@@ -421,6 +439,8 @@ class ArmModel final : public fmu::Model {
       joint.friction.viscous = v.damping[j];
       joint.friction.coulomb = v.coulomb[j];
       joint.friction.velocity_scale = v.coulomb_velocity_scale;
+      joint.friction.stribeck = v.stribeck[j];
+      joint.friction.stribeck_velocity = v.stribeck_velocity;
       joint.limit.enabled = v.limits_enabled != 0 && joint.limit.lower < joint.limit.upper;
       joint.limit.stiffness = v.limit_stiffness;
       joint.limit.damping = v.limit_damping;
@@ -466,7 +486,7 @@ class ArmModel final : public fmu::Model {
   fmu::Logger& logger_;  ///< the context itself is gone after construction; its logger outlives us
   std::string resources_dir_;
   Values values_;
-  std::string robot_description_ = "kuka_lwr4plus.urdf";
+  std::string robot_description_ = kDefaultDescription;
   std::optional<double> tolerance_;
   double start_time_ = 0.0;
   double last_step_ = 0.0;  ///< communication step of the running do_step [s]

@@ -107,6 +107,30 @@ std::string temporary_file(const std::string& name, const std::string& text) {
   return path;
 }
 
+TEST(ArmInterface, TheIdentifiedDescriptionIsTheDefaultAndTheReferenceAParameterAway) {
+  // Both descriptions are in the FMU's resources/; the default is the identified one (its
+  // masses differ from the reference's box approximations, so the same pose stores another
+  // potential energy), and robot_description = kuka_lwr4plus.urdf gives the reference.
+  const auto& md = arm_description();
+  EXPECT_EQ(md.variable("robot_description").start, "identified/lwr4plus_identified.urdf");
+  RunSettings s;
+  s.q0[1] = 1.0;
+  s.q0[3] = -0.8;
+  s.robot_description = "";  // the FMU's default
+  FmuInstance by_default(arm_binary(), md.guid, arm_resource_uri());
+  configure(by_default, s);
+  s.robot_description = "identified/lwr4plus_identified.urdf";
+  FmuInstance identified(arm_binary(), md.guid, arm_resource_uri());
+  configure(identified, s);
+  s.robot_description = "kuka_lwr4plus.urdf";
+  FmuInstance reference(arm_binary(), md.guid, arm_resource_uri());
+  configure(reference, s);
+  const double e_default = by_default.real(md.vr("potential_energy"));
+  EXPECT_EQ(e_default, identified.real(md.vr("potential_energy")));
+  EXPECT_GT(std::abs(e_default - reference.real(md.vr("potential_energy"))), 0.1);
+  EXPECT_EQ(identified.real(md.vr("link[2].p[1]")), by_default.real(md.vr("link[2].p[1]")));
+}
+
 TEST(ArmInterface, MissingRobotDescriptionIsAnError) {
   const auto [status, log] = initialise_with("no_such_robot.urdf");
   EXPECT_EQ(status, fmi2Error);
@@ -140,11 +164,12 @@ TEST(ArmInterface, AGripperIsAChangeOfDescription) {
   const std::string path = temporary_file("gripper_arm.urdf", urdf);
   FmuInstance plain(arm_binary(), arm_description().guid, arm_resource_uri());
   FmuInstance gripped(arm_binary(), arm_description().guid, arm_resource_uri());
-  ASSERT_EQ(gripped.set_string(arm_description().vr("robot_description"), path.c_str()), fmi2OK);
   RunSettings s;
   s.q0[1] = 1.0;  // leaning over: the gripper's weight pulls
+  RunSettings with_gripper = s;
+  with_gripper.robot_description = path;
   configure(plain, s);
-  configure(gripped, s);
+  configure(gripped, with_gripper);
   const auto& md = arm_description();
   // 0.5 kg more, somewhere between 0.5 m and 1.3 m above the base (the arm leans by 1 rad).
   const double extra_potential = gripped.real(md.vr("potential_energy")) - plain.real(md.vr("potential_energy"));

@@ -75,7 +75,8 @@ TEST(ArmPhysics, ReleasedHorizontalTheArmComesToRestWithinItsLimits) {
   RunSettings s;
   s.q0[1] = M_PI / 2;  // joint 2 at 90 deg: the arm sticks out horizontally
   s.stop = 20.0;
-  s.benchmark_friction = false;  // the FMU's default friction
+  s.benchmark_friction = false;  // the FMU's default friction (with a Stribeck peak) ...
+  s.robot_description = "";      // ... and its default description, the identified one
   const Trajectory r = run([](double) { return JointVector{}; }, s, 100);
   ASSERT_EQ(r.status, fmi2OK) << r.log;
   const double limit = 2.0943951023931953;  // joint 2: +-120 deg
@@ -109,6 +110,7 @@ TEST_P(ReportMotions, DefaultSolverAndCvodeBdfRunWithoutDiscard) {
   const MotionCase& m = motion_case(GetParam());
   RunSettings defaults;
   defaults.benchmark_friction = false;
+  defaults.robot_description = "";
   RunSettings bdf = defaults;
   bdf.solver = Solver::cvode_bdf;
   for (const RunSettings& s : {defaults, bdf}) {

@@ -44,10 +44,13 @@ void configure(FmuInstance& arm, const RunSettings& s) {
   if (s.relative_tolerance) check(arm.set_real(md.vr("relative_tolerance"), *s.relative_tolerance), "rtol");
   if (s.absolute_tolerance) check(arm.set_real(md.vr("absolute_tolerance"), *s.absolute_tolerance), "atol");
   if (s.fixed_step) check(arm.set_real(md.vr("fixed_step"), *s.fixed_step), "fixed_step");
+  if (!s.robot_description.empty())
+    check(arm.set_string(md.vr("robot_description"), s.robot_description.c_str()), "robot_description");
   for (int j = 1; j <= kJoints; ++j) {
     if (s.benchmark_friction) {
       check(arm.set_real(md.vr(indexed("damping", j)), 1.0), "damping");
       check(arm.set_real(md.vr(indexed("coulomb", j)), 0.0), "coulomb");
+      check(arm.set_real(md.vr(indexed("stribeck", j)), 0.0), "stribeck");
     }
     check(arm.set_real(md.vr(indexed("q", j)), s.q0[j - 1]), "q0");
     check(arm.set_real(md.vr(indexed("qd", j)), s.qd0[j - 1]), "qd0");

@@ -41,7 +41,10 @@ struct RunSettings {
   /// 1e4 and 10 when benchmark_friction, else the FMU's defaults.
   std::optional<std::pair<double, double>> walls;
   std::optional<double> fixed_step;
-  bool benchmark_friction = true;  ///< viscous 1 N.m.s/rad, no Coulomb (the issue's benchmark settings)
+  bool benchmark_friction = true;  ///< viscous 1 N.m.s/rad, no Coulomb, no Stribeck (the issue's benchmark settings)
+  /// The robot description; the reference (box-approximated inertias) by default, which the
+  /// tests' and benchmarks' figures were made with; empty: the FMU's default (the identified one).
+  std::string robot_description = "kuka_lwr4plus.urdf";
   bool limits = true;              ///< walls of 1e4 N.m/rad and 10 N.m.s/rad
   JointVector q0{};
   JointVector qd0{};

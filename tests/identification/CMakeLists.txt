@@ -1,13 +1,15 @@
-# Friction identification and FMU validation against the real LWR 4+ recordings (scripts/).
-# The tests are Python (Debian's numpy and scipy); each ctest entry runs one unittest case and
-# reports Skipped (exit 77) with the reason when what it needs is absent.
+# The identification (identification/lwr_identification, scripts/identify) and the FMU validation
+# against the real LWR 4+ recordings (scripts/validate_fmu.py). The tests are Python (Debian's
+# numpy, scipy and cvxopt); each ctest entry runs one unittest case and reports Skipped (exit 77)
+# with the reason when what it needs is absent.
 
-# lwr::physics::rnea() on the command line: the reference for the scripts' numpy inverse dynamics.
+# lwr::physics::rnea() on the command line: the reference for the identification's numpy inverse
+# dynamics and regressor.
 add_executable(lwr-rnea rnea_tool.cpp)
 target_link_libraries(lwr-rnea PRIVATE lwr_physics)
 target_compile_options(lwr-rnea PRIVATE -Wall -Wextra)
 
-# An interpreter with numpy and scipy: Debian's first (a pyenv or venv python3 earlier on the
+# An interpreter with numpy, scipy and cvxopt: Debian's first (a pyenv or venv python3 earlier on the
 # PATH usually has neither).
 set(python_candidates /usr/bin/python3)
 find_program(path_python3 python3)
@@ -17,7 +19,7 @@ endif()
 set(LWR_IDENT_PYTHON "")
 foreach(candidate IN LISTS python_candidates)
   if(EXISTS ${candidate})
-    execute_process(COMMAND ${candidate} -c "import numpy, scipy.optimize"
+    execute_process(COMMAND ${candidate} -c "import numpy, scipy.linalg, cvxopt"
                     RESULT_VARIABLE has_numpy OUTPUT_QUIET ERROR_QUIET)
     if(has_numpy EQUAL 0)
       set(LWR_IDENT_PYTHON ${candidate})
@@ -26,8 +28,8 @@ foreach(candidate IN LISTS python_candidates)
   endif()
 endforeach()
 if(NOT LWR_IDENT_PYTHON)
-  message(STATUS "tests/identification: no python3 with numpy and scipy (scripts/setup installs "
-                 "python3-numpy python3-scipy); the identification tests are left out")
+  message(STATUS "tests/identification: no python3 with numpy, scipy and cvxopt (scripts/setup installs "
+                 "python3-numpy python3-scipy python3-cvxopt); the identification tests are left out")
   return()
 endif()
 
@@ -41,9 +43,11 @@ set(cases
   RneaMatchesPhysics
   RecordingReader
   RobotDescription
-  FrictionFit
+  IdentifiedDescription
+  BaseParameters
   SyntheticIdentification
   RealRecordings
+  ShippedModel
   ValidationShortWindow
   CommandLine)
 foreach(case IN LISTS cases)
@@ -53,5 +57,5 @@ foreach(case IN LISTS cases)
                    --fmu "${fmu_dir}"
                    --shared "${LWR_SHARED_DIR}"
                    --python ${LWR_IDENT_PYTHON})
-  set_tests_properties(identification.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  set_tests_properties(identification.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()

@@ -57,7 +57,10 @@ def main():
     # Every joint away from zero and moving under gravity, so that no axis hides an error.
     starts = [0.4, 1.0, -0.7, 1.2, 0.9, -1.1, 0.6]
     rates = [0.5, 0.0, -0.8, 0.3, 1.0, 0.7, -1.5]
-    command = [args.lwr_cosim, "run-single", args.fmu, "--stop-time", "0.5", "--step-size", "0.01", "--output-file", csv]
+    # The reference description, which URDF below is (the FMU's default is the identified one,
+    # whose centres of mass, and so its C frames, lie elsewhere).
+    command = [args.lwr_cosim, "run-single", args.fmu, "--stop-time", "0.5", "--step-size", "0.01", "--output-file", csv,
+               "--start-value", "robot_description", "kuka_lwr4plus.urdf"]
     for j, (q, qd) in enumerate(zip(starts, rates), start=1):
         command += ["--start-value", "q[%d]" % j, repr(q), "--start-value", "qd[%d]" % j, repr(qd)]
     subprocess.run(command, check=True)
