@@ -29,8 +29,10 @@ def residual_against_speed(chain, by_speed, counts, edges, shown, path, title):
         for name in shown:
             table = by_speed[name]
             ok = np.isfinite(table[:, j])
-            ax.plot(centres[ok], table[ok, j], "o-", ms=3, lw=1.4 if name != "rigid_body" else 1.0,
-                    color=COLOURS.get(name, "gray"), label=name)
+            # (fmu_default dashed and on top: it is the shipped model, whose line it covers.)
+            ax.plot(centres[ok], table[ok, j], "o--" if name == "fmu_default" else "o-", ms=3,
+                    lw=1.0 if name in ("rigid_body", "fmu_default") else 1.4, color=COLOURS.get(name, "gray"),
+                    label=name, zorder=3 if name == "fmu_default" else 2)
         ax.axhline(0.4, color="red", lw=0.8, ls=":")
         ax.set_title(f"joint {j + 1}", fontsize=9)
         ax.set_xlabel("|qd| [rad/s]", fontsize=8)
@@ -110,7 +112,7 @@ def friction_curves(chain, parts, model, path):
 
 def identification_figures(chain, models, parts, shipped, by_speed, counts, edges, directory):
     written = []
-    before_after = [n for n in ("rigid_body", "friction_only", "fmu_default", shipped) if n in models]
+    before_after = [n for n in ("rigid_body", "friction_only", shipped, "fmu_default") if n in models]
     before_after = list(dict.fromkeys(before_after))
     if by_speed:
         path = os.path.join(directory, "identification_residual_speed.png")
