@@ -30,7 +30,7 @@
   RMS torque error on the held-out data [N m], joints 1-7: 0.172 0.320 0.266 0.239 0.305 0.284
   0.219.
 
-  Written by scripts/identify at commit a83e420eeaab02154391f36d0bfa8641b5635433, 2026-12-17 (the
+  Written by scripts/identify at commit 1f7bd85e5c2a7c4c5da37c35878db9a09e513293, 2026-12-17 (the
   command is in the JSON).
 
   Everything else (tables, base parameters, provenance):
