@@ -61,7 +61,7 @@ def load_parts(chain, fit_paths, check_paths, protocol):
     """Reads the recordings, fixes the protocol on the fitted ones, splits and builds the samples."""
     fit_recs = [read_recording(p, joints=chain.dof) for p in fit_paths]
     check_recs = [read_recording(p, joints=chain.dof) for p in check_paths]
-    protocol = protocol.fix(fit_recs)
+    protocol = protocol.fix(fit_recs) if fit_recs else protocol
     parts, names = [], set()
     for role, recs in (("fit", fit_recs), ("check", check_recs)):
         for r in recs:
@@ -259,10 +259,45 @@ def parse_args(argv):
         p.error(f"--regularisation must be a number >= 0, not {args.regularisation}")
     if args.fit is None:
         shared = paths.shared_recordings()
-        if shared is None:
+        if shared is None and not args.check:
             p.error("no --fit recording given, and ../shared/data/lwr4plus-real is not there")
-        args.fit = shared
+        # Without any recording to fit, --check judges only what is not fitted (the FMU's default).
+        args.fit = shared or []
+    if not args.fit and args.urdf_output:
+        p.error("--urdf-output needs recordings to fit (--fit)")
     return args
+
+
+def check_only(args, argv, chain, parts):
+    """No recording to fit: the models that need no fit (the reference rigid body, the FMU's
+    default) judged on the --check recordings."""
+    models = {"rigid_body": fitting.Model(name="rigid_body", summary="the description's rigid body, no friction, no "
+                                          "offset", phi=rg.chain_parameters(chain), fitted=False)}
+    default = fmu_default_model(chain.dof)
+    if default is None:
+        paths.fail("nothing to fit and no identified description in resources/identified to check")
+    models["fmu_default"] = default
+    unseen, _, pooled_t, _ = error_tables(models, parts)
+    if not args.quiet:
+        print_tables(chain, models, unseen, {}, {})
+    print("\nshipped model: fmu_default (checked only: no recording was fitted)")
+    result = {"description": "The arm FMU's default model checked on recordings it was not fitted on (scripts/identify "
+                             "--check without recordings to fit).",
+              "shipped_model": "fmu_default",
+              "rms_torque_error_N_m": {f: {n: rounded(e, 4) for n, e in rows.items()} for f, rows in unseen.items()},
+              "rms_torque_error_N_m_covers": "every sample of each checked recording",
+              "models": {n: model_json(m, chain) for n, m in models.items()},
+              "joints": [j.name for j in chain.joints],
+              "provenance": provenance(args, argv, parts)}
+    if args.output:
+        try:
+            with open(args.output, "w") as f:
+                json.dump(result, f, indent=1)
+                f.write("\n")
+        except OSError as e:
+            paths.fail(f"{args.output}: {e.strerror}")
+        print(f"wrote {args.output}")
+    return 0
 
 
 def provenance(args, argv, parts):
@@ -327,6 +362,8 @@ def main(argv=None):
         parts, protocol = load_parts(chain, args.fit, args.check, args.protocol)
     except (RecordingError, robot.DescriptionError, holdout.HoldOutError) as e:
         paths.fail(str(e))
+    if not args.fit:
+        return check_only(args, argv, chain, parts)
     fitted = fitting.Samples.stack([p.samples for p in parts if p.role == "fitted"])
     if fitted.count < MIN_SAMPLES:
         paths.fail(f"only {fitted.count} fitted samples (at least {MIN_SAMPLES} are needed for "

@@ -663,7 +663,6 @@ class ShippedModel(unittest.TestCase):
 
     def test_model_description_start_values(self):
         fmu = require_fmu(self)
-        from lwr_identification import fmu as lwr_fmu
         import xml.etree.ElementTree as ET
         with open(IDENTIFICATION) as f:
             d = json.load(f)
@@ -680,7 +679,6 @@ class ShippedModel(unittest.TestCase):
         # The FMU's copy is the checked-in one.
         with open(os.path.join(fmu, "resources", open_loop.FMU_RESOURCE["identified"])) as a, open(IDENTIFIED_URDF) as b:
             self.assertEqual(a.read(), b.read())
-        del lwr_fmu
 
 
 class ValidationShortWindow(unittest.TestCase):
@@ -806,6 +804,42 @@ class CommandLine(unittest.TestCase):
             self.assertEqual(d["hold_out"]["kind"], "windows")
             back = lwr_dynamics.read_urdf(out_urdf)
             self.assertTrue(urdf.check_consistent(back))
+
+    def test_identify_checks_a_recording_of_ones_own_without_fitting(self):
+        # No recording to fit (a clone without ../shared): --check judges the FMU's default model
+        # as shipped. On torques that model itself made, its error is nil, the rigid body's not.
+        chain = lwr_dynamics.read_urdf(URDF)
+        shipped = identify.fmu_default_model(chain.dof)
+        rng = np.random.default_rng(8)
+        t = np.arange(400) * 0.005
+        q, qd, qdd = reference_motion(t)
+        s = fitting.Samples(Y=rg.regressor(chain, q, qd, qdd), q=q, qd=qd, tau=np.zeros_like(q))
+        tau = shipped.predict(s) + rng.normal(0, 1e-3, q.shape)
+        saved = identify.paths.shared_recordings
+        with tempfile.TemporaryDirectory() as tmp:
+            mine, out = os.path.join(tmp, "mine.csv"), os.path.join(tmp, "check.json")
+            lwr_data.write_recording(mine, t, q, qd, qdd, tau)
+            identify.paths.shared_recordings = lambda: None
+            try:
+                status = identify.main(["--check", mine, "--output", out, "--quiet"])
+            finally:
+                identify.paths.shared_recordings = saved
+            self.assertEqual(status, 0)
+            with open(out) as f:
+                d = json.load(f)
+        self.assertEqual(d["shipped_model"], "fmu_default")
+        rows = d["rms_torque_error_N_m"]["mine.csv"]
+        self.assertEqual(set(rows), {"rigid_body", "fmu_default"})
+        self.assertLess(max(rows["fmu_default"]), 2e-3)
+        self.assertGreater(max(rows["rigid_body"]), 0.3)
+        # ... and asking for a description to be written with nothing to fit is refused.
+        identify.paths.shared_recordings = lambda: None
+        try:
+            with self.assertRaises(SystemExit) as caught:
+                identify.parse_args(["--check", "x.csv", "--urdf-output", "y.urdf"])
+        finally:
+            identify.paths.shared_recordings = saved
+        self.assertEqual(caught.exception.code, 2)
 
     def test_validate_refuses_bad_input(self):
         run = self.run_script("validate_fmu.py", "--fmu", "/nonexistent/LwrArm", "x.csv")
