@@ -1,5 +1,6 @@
 // lwr-rnea: lwr::physics::rnea() on the command line, so that the Python identification's
-// inverse dynamics (scripts/lwr_dynamics.py) can be checked against the model the FMU uses.
+// inverse dynamics and regressor (identification/lwr_identification) can be checked against the
+// model the FMU uses.
 //
 //   lwr-rnea URDF < samples.csv > tau.csv
 //
