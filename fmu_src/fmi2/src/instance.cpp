@@ -329,6 +329,7 @@ Instance* Instance::instantiate(const FmuDefinition& definition, fmi2String inst
       for (const std::string& problem : problems) text += "\n  " + problem;
       return refuse(text);
     }
+    instance->index_variables();
     instance->guid_ = interface_guid(info, instance->table_);
     if (instance->guid_ != guid) {
       return refuse("GUID mismatch: the importer expects " + std::string(guid) +
@@ -407,32 +408,79 @@ void Instance::apply_start_values() {
         },
         v.access);
   }
-  outputs_stale_ = true;
+  mark_outputs_stale();
 }
 
 void Instance::refresh_outputs() {
   // In the Error state the model may be broken: return what is stored, for diagnosis.
-  if (outputs_stale_ && phase_ != kError) {
-    model_->compute_outputs();
-    outputs_stale_ = false;
-    // No Real leaves the FMU non-finite with fmi2OK: inputs, parameters or a state that the
-    // model's arithmetic overflows on (finite, but absurd) are an error of this call.
-    for (const Variable& v : table_.variables()) {
-      const auto* real = std::get_if<RealAccess>(&v.access);
-      if (real == nullptr) continue;
-      if (const double x = real->get(); !std::isfinite(x)) {
-        throw std::runtime_error(quoted(v) + " (vr " + std::to_string(v.vr) + ") is " + format_real(x) +
-                                 ": the model cannot compute it from these inputs, parameters and state");
-      }
+  if (phase_ == kError) return;
+  std::uint32_t needed = 0;
+  const Variable* const first = table_.variables().data();
+  for (const Variable* v : resolved_) needed |= group_bit_[static_cast<std::size_t>(v - first)];
+  needed &= stale_groups_;
+  if (needed == 0) return;
+  model_->compute_output_groups(needed);
+  stale_groups_ &= ~needed;
+  // No Real leaves the FMU non-finite with fmi2OK: a state, inputs or parameters that the
+  // model's arithmetic overflows on (finite, but absurd) are an error of this call. Inputs and
+  // parameters themselves were checked when they were set or restored.
+  for (std::size_t i : computed_reals_) {
+    if ((group_bit_[i] & needed) == 0) continue;
+    const Variable& v = table_.variables()[i];
+    if (const double x = std::get<RealAccess>(v.access).get(); !std::isfinite(x)) {
+      stale_groups_ |= group_bit_[i];
+      throw std::runtime_error(quoted(v) + " (vr " + std::to_string(v.vr) + ") is " + format_real(x) +
+                               ": the model cannot compute it from these inputs, parameters and state");
     }
   }
+}
+
+void Instance::index_variables() {
+  const std::vector<Variable>& variables = table_.variables();
+  real_min_.assign(variables.size(), std::nullopt);
+  real_max_.assign(variables.size(), std::nullopt);
+  group_bit_.assign(variables.size(), 0);
+  computed_reals_.clear();
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    const Variable& v = variables[i];
+    const bool stored = v.causality == Causality::input || v.causality == Causality::parameter ||
+                        v.causality == Causality::independent;
+    if (stored) continue;
+    group_bit_[i] = 1u << v.group;
+    if (v.type == VariableType::real) computed_reals_.push_back(i);
+  }
+  fmi2ValueReference largest = 0;
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    const Variable& v = variables[i];
+    largest = std::max(largest, v.vr);
+    if (v.type != VariableType::real) continue;
+    real_min_[i] = effective_min(definition_.info, v);
+    real_max_[i] = effective_max(definition_.info, v);
+  }
+  // A table of at most 64 Ki entries (256 KiB), and not much larger than the variables'
+  // own storage; the FMUs here number theirs from 1 to a few thousand.
+  index_of_vr_.clear();
+  if (largest < 65536 && largest <= 64 * variables.size() + 1024) {
+    index_of_vr_.assign(std::size_t{largest} + 1, kNoVariable);
+    for (std::size_t i = 0; i < variables.size(); ++i) {
+      // Aliases share a reference; the table's find() gives the first declared.
+      std::uint32_t& slot = index_of_vr_[variables[i].vr];
+      if (slot == kNoVariable) slot = static_cast<std::uint32_t>(i);
+    }
+  }
+}
+
+const Variable* Instance::find_variable(fmi2ValueReference vr) const {
+  if (index_of_vr_.empty()) return table_.find(vr);
+  if (vr >= index_of_vr_.size() || index_of_vr_[vr] == kNoVariable) return nullptr;
+  return &table_.variables()[index_of_vr_[vr]];
 }
 
 bool Instance::resolve(const fmi2ValueReference vr[], std::size_t nvr, VariableType type,
                        const char* type_name) {
   resolved_.clear();
   for (std::size_t i = 0; i < nvr; ++i) {
-    const Variable* v = table_.find(vr[i]);
+    const Variable* v = find_variable(vr[i]);
     if (v == nullptr) {
       reject("unknown value reference " + std::to_string(vr[i]) + " (vr[" +
              std::to_string(i) + "])");
@@ -452,6 +500,11 @@ bool Instance::resolve(const fmi2ValueReference vr[], std::size_t nvr, VariableT
 
 std::optional<std::string> Instance::why_not_settable(const Variable& v) const {
   // FMI 2.0 section 4.2.4 (state machine) with section 2.2.7 (initial).
+  // The case of every step first: an input, in any phase that takes values.
+  if (v.causality == Causality::input && v.variability != Variability::constant &&
+      (phase_ == kStepComplete || phase_ == kInstantiated || phase_ == kInitializationMode)) {
+    return std::nullopt;
+  }
   if (v.variability == Variability::constant) return "it is a constant";
   if (v.causality == Causality::independent) return "it is the independent variable";
   const bool input = v.causality == Causality::input;
@@ -532,7 +585,7 @@ fmi2Status Instance::enter_initialization_mode() {
   }
   model_->enter_initialization();
   phase_ = kInitializationMode;
-  outputs_stale_ = true;
+  mark_outputs_stale();
   event("Initialization Mode at t = " + number(time_));
   return fmi2OK;
 }
@@ -541,7 +594,7 @@ fmi2Status Instance::exit_initialization_mode() {
   if (auto why = model_->check_parameters()) return reject("invalid parameters: " + *why);
   if (auto why = model_->exit_initialization()) return reject(*why);
   phase_ = kStepComplete;
-  outputs_stale_ = true;
+  mark_outputs_stale();
   event("initialized at t = " + number(time_));
   return fmi2OK;
 }
@@ -561,7 +614,7 @@ fmi2Status Instance::reset() {
   tolerance_.reset();
   experiment_set_ = false;
   terminated_ = false;
-  outputs_stale_ = true;
+  mark_outputs_stale();
   event("reset to the freshly instantiated state");
   return fmi2OK;
 }
@@ -651,7 +704,7 @@ fmi2Status Instance::set_values(const fmi2ValueReference vr[], std::size_t nvr,
     for (std::size_t i = 0; i < nvr; ++i) previous.push_back(apply.read(*resolved_[i]));
   }
   for (std::size_t i = 0; i < nvr; ++i) apply.write(*resolved_[i], value[i]);
-  outputs_stale_ = true;
+  mark_outputs_stale();
   if (tunes_parameter) {
     if (auto why = model_->check_parameters()) {
       for (std::size_t i = nvr; i-- > 0;) apply.restore(*resolved_[i], previous[i]);
@@ -663,16 +716,18 @@ fmi2Status Instance::set_values(const fmi2ValueReference vr[], std::size_t nvr,
 
 namespace {
 
-std::optional<std::string> outside_bounds(const ModelInfo& info, const Variable& v,
+std::optional<std::string> outside_bounds(const std::optional<double>& lo, const std::optional<double>& hi,
                                           double value) {
-  const auto lo = effective_min(info, v);
-  const auto hi = effective_max(info, v);
   if ((lo && value < *lo) || (hi && value > *hi)) {
     return "value " + format_real(value) + " outside [" +
            (lo ? format_real(*lo) : std::string("-inf")) + ", " +
            (hi ? format_real(*hi) : std::string("inf")) + "]";
   }
   return std::nullopt;
+}
+
+std::optional<std::string> outside_bounds(const ModelInfo& info, const Variable& v, double value) {
+  return outside_bounds(effective_min(info, v), effective_max(info, v), value);
 }
 
 struct RealStorage {
@@ -712,6 +767,12 @@ std::optional<std::string> real_refusal(const ModelInfo& info, const Variable& v
   return outside_bounds(info, v, x);
 }
 
+/// The same with the variable's bounds looked up already.
+std::optional<std::string> real_refusal(const std::optional<double>& lo, const std::optional<double>& hi, double x) {
+  if (!std::isfinite(x)) return "value " + format_real(x) + " is not finite";
+  return outside_bounds(lo, hi, x);
+}
+
 /// Why fmi2SetInteger refuses `x` for `v`, or nothing.
 std::optional<std::string> integer_refusal(const ModelInfo& info, const Variable& v, fmi2Integer x) {
   if (v.type == VariableType::enumeration) {
@@ -733,8 +794,11 @@ std::optional<std::string> integer_refusal(const ModelInfo& info, const Variable
 
 fmi2Status Instance::set_real(const fmi2ValueReference vr[], std::size_t nvr,
                               const fmi2Real value[]) {
-  const ModelInfo& info = definition_.info;
-  auto check = [&info](const Variable& v, fmi2Real x) { return real_refusal(info, v, x); };
+  const Variable* const first = table_.variables().data();
+  auto check = [this, first](const Variable& v, fmi2Real x) {
+    const std::size_t i = static_cast<std::size_t>(&v - first);
+    return real_refusal(real_min_[i], real_max_[i], x);
+  };
   return set_values(vr, nvr, value, VariableType::real, "Real", check, RealStorage{});
 }
 
@@ -836,7 +900,7 @@ fmi2Status Instance::set_fmu_state(fmi2FMUstate state) {
   auto refuse = [&](const std::string& why) {
     StateReader reader(backup.data(), backup.size());
     model_->restore_state(reader);
-    outputs_stale_ = true;
+    mark_outputs_stale();
     return reject("the model refused the state: " + why);
   };
   try {
@@ -865,7 +929,7 @@ fmi2Status Instance::set_fmu_state(fmi2FMUstate state) {
   experiment_set_ = s->experiment_set;
   terminated_ = s->terminated;
   last_successful_time_ = s->last_successful_time;
-  outputs_stale_ = true;
+  mark_outputs_stale();
   return fmi2OK;
 }
 
@@ -951,7 +1015,7 @@ fmi2Status Instance::do_step(fmi2Real t, fmi2Real h) {
   }
 
   const StepResult result = model_->do_step(t, h);
-  outputs_stale_ = true;
+  mark_outputs_stale();
   switch (result.kind()) {
     case StepResult::Kind::ok:
       time_ = t + h;

@@ -43,6 +43,18 @@ class RhsAdapter {
   bool provides_jacobian() const { return provides_jacobian_; }
   int size() const { return n_; }
 
+  /// The system's own linear solves (OdeSystem::provides_linear_solve), behind the same
+  /// firewall as derivatives(): an exception is an unrecoverable failure with a message.
+  bool provides_linear_solve() const { return provides_linear_solve_; }
+  int set_jacobian_point(double t, const double* x);
+  int factor(double gamma_h);
+  int solve(double* b);
+  /// OdeSystem::stiff_rate, negative when unknown or when it throws or is not finite.
+  double stiff_rate(double t, const double* x);
+  /// OdeSystem::switching_function_count (0 when it throws) and switching_functions.
+  int switching_function_count() const;
+  int switching_functions(double t, const double* x, double* g);
+
   long evaluations() const { return evaluations_; }
 
   /// While set, the system is not called: derivatives and Jacobians are zero and not counted.
@@ -62,14 +74,20 @@ class RhsAdapter {
  private:
   int difference_jacobian(double t, const double* x, const double* xdot, double* J, double* work);
 
+  /// Runs `call` (returning a status) with the firewall; `what` names it in a message.
+  template <class Call>
+  int guarded(const char* what, double t, Call&& call);
+
   OdeSystem& system_;
   int n_;
   bool provides_jacobian_;
+  bool provides_linear_solve_;
   double increment_floor_;
   long evaluations_ = 0;
   MessageBuffer failure_;
   bool failed_unrecoverably_ = false;
   bool dry_run_ = false;
+  double jacobian_time_ = 0.0;  ///< t of the last set_jacobian_point(), for messages
 };
 
 /// What one Stepper::advance() did.
@@ -82,6 +100,7 @@ struct StepOutcome {
   long error_test_failures = 0;
   long convergence_failures = 0;
   long warnings = 0;
+  long stiff_steps = 0;
 };
 
 /// One method family. advance() integrates to exactly t_out and leaves in x the state at
@@ -94,6 +113,9 @@ class Stepper {
   virtual ~Stepper() = default;
   virtual StepOutcome advance(double t, double t_out, double step_hint, bool restart, double* x,
                               MessageBuffer& message) = 0;
+  /// The part of a switching method's state beyond (t, x, hint); see Snapshot::phase.
+  virtual int phase() const { return 0; }
+  virtual void set_phase(int /*phase*/) {}
 };
 
 /// The counters a SUNDIALS stepper reads before and after an advance.
@@ -117,6 +139,8 @@ std::unique_ptr<Stepper> make_cvode_stepper(RhsAdapter& rhs, const Settings& set
 std::unique_ptr<Stepper> make_erk_stepper(RhsAdapter& rhs, const Settings& settings);
 std::unique_ptr<Stepper> make_dirk_stepper(RhsAdapter& rhs, const Settings& settings);
 std::unique_ptr<Stepper> make_fixed_step_stepper(RhsAdapter& rhs, const Settings& settings);
+/// ros34pw2, or with `switching` ck45_ros34pw2.
+std::unique_ptr<Stepper> make_rosenbrock_stepper(RhsAdapter& rhs, const Settings& settings, bool switching);
 
 }  // namespace lwr::integrator
 

@@ -13,6 +13,7 @@
 // Tz(q): the hot loops need no general axis.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -63,6 +64,17 @@ struct JointFriction {
     return -d;
   }
 
+  /// -d torque / d qd: the damping the friction acts with at qd [N.m.s/rad] or [N.s/m], >= 0
+  /// (largest at rest, where the regularised Coulomb term is steepest). Where a Stribeck peak
+  /// decays the friction curve falls (derivative() > 0) and this is 0, so that the W-method's
+  /// M + gamma h D stays positive definite (it needs only an approximation of the Jacobian).
+  double damping(double qd) const {
+    if (stribeck != 0.0) return std::max(0.0, -derivative(qd));
+    if (coulomb == 0.0) return viscous;
+    const double sech = 1.0 / std::cosh(qd / velocity_scale);
+    return viscous + coulomb / velocity_scale * sech * sech;
+  }
+
   /// An upper bound of |d torque / d qd| over every rate [N.m.s/rad]: viscous +
   /// (coulomb + stribeck) / velocity_scale + sqrt(2/e) stribeck / stribeck_velocity (the largest
   /// slope of the Stribeck decay). The fixed-step solvers' stability check uses it.
@@ -97,6 +109,8 @@ struct JointLimitWall {
     if (q < lower) return stiffness * (lower - q) + damping * std::max(-qd, 0.0);
     return 0.0;
   }
+  /// Whether q is beyond a limit (in a wall).
+  bool engaged(double q) const { return enabled && (q > upper || q < lower); }
   /// Energy stored in the wall's spring [J].
   double energy(double q) const {
     if (!enabled) return 0.0;
