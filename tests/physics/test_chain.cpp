@@ -126,6 +126,8 @@ TEST(JointEffects, FrictionDerivativeIsTheClosedFormOfTheSlope) {
       EXPECT_NEAR(f.derivative(qd), numeric, 1e-6 * (1.0 + std::abs(numeric))) << qd;
       EXPECT_LE(f.torque(qd) * qd, 0.0) << qd;  // it always dissipates
       largest = std::max(largest, std::abs(f.derivative(qd)));
+      // damping(), the integrator's W-matrix entry: the slope where friction rises, never < 0.
+      EXPECT_NEAR(f.damping(qd), std::max(0.0, -f.derivative(qd)), 1e-9 * (1.0 + f.max_damping())) << qd;
     }
     EXPECT_LE(largest, f.max_damping() * (1.0 + 1e-12));
     EXPECT_GE(largest, 0.99 * (f.viscous + (f.coulomb + f.stribeck) / f.velocity_scale));  // attained at qd = 0
