@@ -16,6 +16,7 @@ add_library(lwr_master STATIC
   src/system.cpp
   src/algorithm.cpp
   src/execution.cpp
+  src/power_bond.cpp
   src/observer.cpp
   src/input.cpp
   src/cli.cpp

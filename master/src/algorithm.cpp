@@ -117,7 +117,8 @@ void add_output(std::vector<fmi2ValueReference>& refs, std::vector<T>& values,
 }  // namespace
 
 Algorithm::Algorithm(std::vector<Slave*> slaves, const std::vector<Connection>& connections,
-                     AlgorithmKind kind, std::vector<std::size_t> order)
+                     AlgorithmKind kind, std::vector<std::size_t> order,
+                     const std::vector<VariableId>& monitored)
     : slaves_(std::move(slaves)), kind_(kind), order_(std::move(order)), ports_(slaves_.size()) {
   if (order_.size() != slaves_.size()) throw Error("the step order does not list every slave");
   for (const auto& c : connections) {
@@ -140,6 +141,20 @@ Algorithm::Algorithm(std::vector<Slave*> slaves, const std::vector<Connection>& 
       case ValueType::string: connect(&Ports::strings); break;
     }
   }
+  for (const VariableId& id : monitored) {
+    if (id.slave >= slaves_.size() || id.type != ValueType::real) throw Error("a monitored variable is not a Real output");
+    std::size_t index = 0;
+    add_output(ports_[id.slave].reals.output_refs, ports_[id.slave].reals.outputs, id.reference, index);
+  }
+}
+
+ValueHandle Algorithm::handle(const VariableId& output) const {
+  if (output.slave < slaves_.size() && output.type == ValueType::real) {
+    const auto& refs = ports_[output.slave].reals.output_refs;
+    const auto it = std::find(refs.begin(), refs.end(), output.reference);
+    if (it != refs.end()) return {output.slave, static_cast<std::size_t>(it - refs.begin())};
+  }
+  throw Error("the output is neither connected nor monitored");
 }
 
 void Algorithm::read_outputs(std::size_t k) {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iomanip>
@@ -15,6 +16,7 @@
 #include "master/error.hpp"
 #include "master/execution.hpp"
 #include "master/input.hpp"
+#include "master/power_bond.hpp"
 #include "master/system.hpp"
 #include "master/validation.hpp"
 
@@ -86,7 +88,17 @@ const char* const usage_text =
     "  --input-file F          input CSV: a time column and one column per input\n"
     "  --start-value NAME V    set a parameter or start value before initialization;\n"
     "                          NAME is INSTANCE.VARIABLE for run, VARIABLE for run-single\n"
-    "  --algorithm A           gauss-seidel (default) or jacobi\n"
+    "  --algorithm A           gauss-seidel (default), jacobi, or adaptive (steps chosen from\n"
+    "                          the energy residual of the system's power bonds)\n"
+    "  --output-interval T     rows at start + k T [s] (default: every communication point)\n"
+    "  --output-variables P... record only the variables matching these names or globs\n"
+    "                          ('*', '?'); the list ends at the next option\n"
+    "  --energy-tolerance E    adaptive: energy residual per step and bond [J] (default 1e-4)\n"
+    "  --relative-energy-tolerance R\n"
+    "                          adaptive: of the energy through the bond in the step (default 0)\n"
+    "  --min-step-size H       adaptive: smallest step [s] (default 1e-8)\n"
+    "  --max-step-size H       adaptive: largest step [s] (default: the output interval,\n"
+    "                          else the step size)\n"
     "  --tolerance TOL         relative tolerance passed to fmi2SetupExperiment\n"
     "  --max-step-halvings N   retries of a discarded step in halves (default 10)\n"
     "  --max-archive-size B    refuse FMUs that unpack to more than B bytes (default 1 GiB)\n"
@@ -110,6 +122,9 @@ struct RunOptions {
   std::string input_file;
   std::vector<std::pair<std::string, std::string>> start_values;
   std::optional<std::string> algorithm;
+  std::optional<double> output_interval;
+  std::vector<std::string> output_variables;
+  std::optional<double> energy_tolerance, relative_energy_tolerance, min_step_size, max_step_size;
   int max_step_halvings = 10;
   ExtractionLimits limits;
   LogSettings log;
@@ -148,9 +163,28 @@ RunOptions parse_run_options(const std::vector<std::string>& args, std::size_t f
       o.start_values.emplace_back(name, v);
     } else if (a == "--algorithm") {
       o.algorithm = value();
-      if (*o.algorithm != "gauss-seidel" && *o.algorithm != "jacobi") {
-        throw UsageError("--algorithm is gauss-seidel or jacobi, not \"" + *o.algorithm + "\"");
+      if (*o.algorithm != "gauss-seidel" && *o.algorithm != "jacobi" && *o.algorithm != "adaptive") {
+        throw UsageError("--algorithm is gauss-seidel, jacobi or adaptive, not \"" + *o.algorithm + "\"");
       }
+    } else if (a == "--output-interval") {
+      o.output_interval = number_option(a, value());
+      if (!(*o.output_interval > 0.0)) throw UsageError("--output-interval needs a positive number of seconds");
+    } else if (a == "--output-variables") {
+      const std::size_t before = o.output_variables.size();
+      while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) o.output_variables.push_back(args[++i]);
+      if (o.output_variables.size() == before) throw UsageError("--output-variables needs at least one name or pattern");
+    } else if (a == "--energy-tolerance") {
+      o.energy_tolerance = number_option(a, value());
+      if (!(*o.energy_tolerance > 0.0)) throw UsageError("--energy-tolerance needs a positive number of joules");
+    } else if (a == "--relative-energy-tolerance") {
+      o.relative_energy_tolerance = number_option(a, value());
+      if (!(*o.relative_energy_tolerance >= 0.0)) throw UsageError("--relative-energy-tolerance needs a number >= 0");
+    } else if (a == "--min-step-size") {
+      o.min_step_size = number_option(a, value());
+      if (!(*o.min_step_size > 0.0)) throw UsageError("--min-step-size needs a positive number of seconds");
+    } else if (a == "--max-step-size") {
+      o.max_step_size = number_option(a, value());
+      if (!(*o.max_step_size > 0.0)) throw UsageError("--max-step-size needs a positive number of seconds");
     } else if (a == "--max-step-halvings") {
       auto n = parse_integer(value());
       if (!n || *n < 0 || *n > 50) throw UsageError("--max-step-halvings needs an integer from 0 to 50");
@@ -255,27 +289,39 @@ class RunHooks final : public ExecutionHooks {
   }
   void record(double time) override { observer_.record(time); }
   bool stop_requested() override { return stop_signal != 0; }
-  void progress(double fraction) override {
+  void progress(double fraction, double time) override {
     if (!show_progress_) return;
-    const int percent = static_cast<int>(fraction * 100.0);
-    if (percent == last_percent_) return;
-    last_percent_ = percent;
-    constexpr int width = 40;
-    const int filled = percent * width / 100;
-    std::string bar = "\r[" + std::string(static_cast<std::size_t>(filled), '#') +
-                      std::string(static_cast<std::size_t>(width - filled), ' ') + "] " +
-                      std::to_string(percent) + "%";
-    std::fputs(bar.c_str(), stderr);
+    // At most ten times a second: simulated time, how much faster than real time, time left.
+    const auto now = std::chrono::steady_clock::now();
+    if (drawn_ && now - last_draw_ < std::chrono::milliseconds(100) && fraction < 1.0) return;
+    last_draw_ = now;
+    const double elapsed = std::chrono::duration<double>(now - started_).count();
+    const double simulated = time - start_time_;
+    char text[160];
+    if (elapsed > 0.0 && fraction > 0.0) {
+      const double left = elapsed * (1.0 - fraction) / fraction;
+      std::snprintf(text, sizeof text, "\rt = %.6g s of %.6g s (%3.0f%%), %.3gx real time, %.0f s left\033[K", time,
+                    stop_time_, 100.0 * fraction, simulated / elapsed, left);
+    } else {
+      std::snprintf(text, sizeof text, "\rt = %.6g s of %.6g s\033[K", time, stop_time_);
+    }
+    std::fputs(text, stderr);
     std::fflush(stderr);
     drawn_ = true;
+  }
+  void set_interval(double start_time, double stop_time) {
+    start_time_ = start_time;
+    stop_time_ = stop_time;
+    started_ = std::chrono::steady_clock::now();
   }
 
  private:
   CsvObserver& observer_;
   InputBinding* inputs_;
   bool show_progress_;
-  int last_percent_ = -1;
   bool drawn_ = false;
+  double start_time_ = 0.0, stop_time_ = 0.0;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now(), last_draw_;
 };
 
 int simulate(System& system, const RunOptions& o, const std::string& name, std::ostream& err) {
@@ -289,16 +335,33 @@ int simulate(System& system, const RunOptions& o, const std::string& name, std::
       de.step_size.value_or((settings.stop_time - settings.start_time) / 500.0));
   settings.tolerance = o.tolerance ? o.tolerance : de.tolerance;
   settings.max_step_halvings = o.max_step_halvings;
+  const SystemStructure& annotation = system.structure_settings();
+  settings.output_interval = o.output_interval ? o.output_interval : annotation.output_interval;
+  settings.energy_tolerance = o.energy_tolerance.value_or(annotation.energy_tolerance.value_or(settings.energy_tolerance));
+  settings.relative_energy_tolerance = o.relative_energy_tolerance.value_or(
+      annotation.relative_energy_tolerance.value_or(settings.relative_energy_tolerance));
+  settings.min_step_size = o.min_step_size.value_or(annotation.min_step_size.value_or(settings.min_step_size));
+  settings.max_step_size = o.max_step_size ? o.max_step_size : annotation.max_step_size;
+  settings.log_steps = o.log.level >= LogLevel::debug;
   TimeGrid{settings};  // throws on a bad interval before any file is written
 
   const std::string algorithm_name =
       o.algorithm.value_or(system.default_algorithm().value_or("gauss-seidel"));
+  settings.adaptive = algorithm_name == "adaptive";
   const AlgorithmKind kind =
       algorithm_name == "jacobi" ? AlgorithmKind::jacobi : AlgorithmKind::gauss_seidel;
   const auto slaves = system.slaves();
   const auto feedthroughs = system.feedthroughs();
   auto order = gauss_seidel_order(slaves.size(), system.connections(), feedthroughs);
-  Algorithm algorithm(slaves, system.connections(), kind, order);
+  std::vector<PowerBondIds> bond_ids;
+  for (const System::Bond& b : system.bonds()) {
+    PowerBondIds ids{b.name, {}};
+    for (const System::BondPort& p : b.ports) ids.ports.push_back({p.effort, p.flow, p.applied_effort, p.power_factor});
+    bond_ids.push_back(std::move(ids));
+  }
+  Algorithm algorithm(slaves, system.connections(), kind, order, PowerBonds::monitored(bond_ids));
+  std::optional<PowerBonds> bonds;
+  if (!bond_ids.empty()) bonds.emplace(algorithm, bond_ids);
   if (o.log.level >= LogLevel::debug) {
     std::string text = "lwr-cosim: " + algorithm_name + ", step order:";
     for (std::size_t k : order) text += " " + slaves[k]->instance_name();
@@ -316,23 +379,26 @@ int simulate(System& system, const RunOptions& o, const std::string& name, std::
   }
 
   const std::string output = o.output_file.empty() ? name + "_out.csv" : o.output_file;
-  CsvObserver observer(output, system.observed_outputs());
+  CsvObserver observer(output, system.observed_variables(o.output_variables));
   const bool progress = ::isatty(STDERR_FILENO) == 1 && o.log.level < LogLevel::debug &&
                         !o.log.fmi_calls;
   ExecutionResult result;
   {
     RunHooks hooks(observer, inputs ? &*inputs : nullptr, progress);
+    hooks.set_interval(settings.start_time, settings.stop_time);
     try {
-      result = execute(algorithm, settings, hooks);
+      result = execute(algorithm, settings, hooks, bonds ? &*bonds : nullptr);
     } catch (const Error& e) {
       result.status = ExecutionStatus::failed;
       result.message = e.what();
     }
   }
-  if (result.rejected_steps > 0) {
+  if (result.rejected_steps > 0 && !settings.adaptive) {
     err << "lwr-cosim: " << result.rejected_steps
         << " step(s) were discarded by an FMU and retried in halves\n";
   }
+  // The steps taken and the coupling error, where there is something to say about them.
+  if (settings.adaptive || result.residual_measured) err << "lwr-cosim: " << step_summary(result) << "\n";
   if (result.status == ExecutionStatus::completed) {
     if (!result.message.empty()) err << "lwr-cosim: " << result.message << "\n";
     return 0;

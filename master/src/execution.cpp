@@ -1,9 +1,13 @@
 #include "master/execution.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "master/error.hpp"
+#include "master/log.hpp"
 
 namespace lwr::master {
 
@@ -102,8 +106,67 @@ class Stepper {
 
 }  // namespace
 
-ExecutionResult execute(Algorithm& algorithm, const ExecutionSettings& settings,
-                        ExecutionHooks& hooks) {
+std::string step_summary(const ExecutionResult& r) {
+  char text[256];
+  const std::size_t rejected = r.rejected_steps + r.rejected_for_residual;
+  int n = std::snprintf(text, sizeof text, "%zu steps (%zu rejected), smallest %.3g s, largest %.3g s", r.steps, rejected,
+                        r.smallest_step, r.largest_step);
+  if (r.residual_measured && n > 0 && static_cast<std::size_t>(n) < sizeof text)
+    n += std::snprintf(text + n, sizeof text - n, ", largest energy residual %.2e J (%+.2e J in all)", r.largest_residual,
+                       r.total_residual);
+  if (r.tolerance_not_met > 0 && n > 0 && static_cast<std::size_t>(n) < sizeof text)
+    std::snprintf(text + n, sizeof text - n, "; %zu steps above the tolerance at the minimum step", r.tolerance_not_met);
+  return text;
+}
+
+namespace {
+
+/// Adds an accepted step of h [s] (and its residual, when measured) to the result.
+void count_step(ExecutionResult& result, double h, const StepResidual* residual) {
+  result.smallest_step = result.steps == 0 ? h : std::min(result.smallest_step, h);
+  result.largest_step = std::max(result.largest_step, h);
+  ++result.steps;
+  if (residual) {
+    result.residual_measured = true;
+    result.largest_residual = std::max(result.largest_residual, std::abs(residual->total));
+    result.total_residual += residual->total;
+  }
+}
+
+/// The error measure of a step: its worst bond's residual over that bond's tolerance.
+double error_measure(const StepResidual& r, const ExecutionSettings& s) {
+  double worst = 0.0;
+  for (std::size_t b = 0; b < r.energy.size(); ++b)
+    worst = std::max(worst, std::abs(r.energy[b]) / (s.energy_tolerance + s.relative_energy_tolerance * r.level[b]));
+  return worst;
+}
+
+void initialize(Algorithm& algorithm, const ExecutionSettings& settings, ExecutionHooks& hooks) {
+  const double t0 = settings.start_time;
+  for (Slave* s : algorithm.slaves()) s->setup_experiment(t0, settings.stop_time, settings.tolerance);
+  for (Slave* s : algorithm.slaves()) s->enter_initialization_mode();
+  hooks.apply_inputs(t0);
+  algorithm.propagate();
+  for (Slave* s : algorithm.slaves()) s->exit_initialization_mode();
+}
+
+/// The message for a slave that ended the simulation, and its last row where one is due.
+void ended_by(Algorithm& algorithm, std::size_t who, double step_start, ExecutionHooks& hooks,
+              ExecutionResult& result) {
+  Slave& slave = *algorithm.slaves()[who];
+  const auto reached = slave.last_successful_time();
+  result.message = "instance \"" + slave.instance_name() + "\" ended the simulation in the step from t=" +
+                   at_time(step_start) + " s" + (reached ? " at t=" + at_time(*reached) + " s" : std::string());
+  // With one slave the values at the time it reached are consistent, so they are recorded, as
+  // FMPy does; in a system the others may be elsewhere in the step.
+  if (algorithm.slaves().size() == 1 && reached && *reached > step_start) {
+    hooks.record(*reached);
+    result.last_recorded_time = *reached;
+  }
+}
+
+ExecutionResult execute_fixed(Algorithm& algorithm, const ExecutionSettings& settings, ExecutionHooks& hooks,
+                              PowerBonds* bonds) {
   const TimeGrid grid(settings);
   if (!grid.uniform()) {
     for (Slave* s : algorithm.slaves()) {
@@ -115,15 +178,22 @@ ExecutionResult execute(Algorithm& algorithm, const ExecutionSettings& settings,
       }
     }
   }
+  // Rows every `every` steps: the output interval must be a whole number of steps, so that the
+  // grid t0 + n h passes through every output time (and the results stay those of the plain grid).
+  std::size_t every = 1;
+  if (settings.output_interval) {
+    const double ratio = *settings.output_interval / settings.step_size;
+    const double whole = std::round(ratio);
+    if (!(whole >= 1.0) || std::abs(ratio - whole) > 1e-9 * whole)
+      throw Error("the output interval " + at_time(*settings.output_interval) + " s is not a whole number of steps of " +
+                  at_time(settings.step_size) + " s; the fixed-step algorithms record at their communication points " +
+                  "(the adaptive algorithm steps to any output time)");
+    every = static_cast<std::size_t>(whole);
+  }
 
-  const double t0 = settings.start_time;
-  for (Slave* s : algorithm.slaves()) s->setup_experiment(t0, settings.stop_time, settings.tolerance);
-  for (Slave* s : algorithm.slaves()) s->enter_initialization_mode();
-  hooks.apply_inputs(t0);
-  algorithm.propagate();
-  for (Slave* s : algorithm.slaves()) s->exit_initialization_mode();
-
+  initialize(algorithm, settings, hooks);
   ExecutionResult result;
+  const double t0 = settings.start_time;
   hooks.record(t0);
   result.last_recorded_time = t0;
 
@@ -138,24 +208,18 @@ ExecutionResult execute(Algorithm& algorithm, const ExecutionSettings& settings,
       // Every step passes h itself, not t_{n+1} - t_n, which differs from h by rounding and
       // would make a fixed-step FMU see a varying step; only a shorter last step differs.
       const double length = grid.step_length(n);
+      if (bonds) bonds->before_step();
       if (auto who = stepper.step(grid.time(n), length, 0.0, 1.0, 0)) {
-        Slave& slave = *algorithm.slaves()[*who];
-        const auto reached = slave.last_successful_time();
-        result.message = "instance \"" + slave.instance_name() +
-                         "\" ended the simulation in the step from t=" + at_time(grid.time(n)) +
-                         " s" + (reached ? " at t=" + at_time(*reached) + " s" : std::string());
-        // With one slave the values at the time it reached are consistent, so they are
-        // recorded, as FMPy does; in a system the others may be elsewhere in the step.
-        if (algorithm.slaves().size() == 1 && reached && *reached > grid.time(n)) {
-          hooks.record(*reached);
-          result.last_recorded_time = *reached;
-        }
+        ended_by(algorithm, *who, grid.time(n), hooks, result);
         break;
       }
-      hooks.record(grid.time(n + 1));
-      result.last_recorded_time = grid.time(n + 1);
-      result.steps = n + 1;
-      hooks.progress(static_cast<double>(n + 1) / static_cast<double>(grid.steps()));
+      const StepResidual* residual = bonds ? &bonds->after_step(length) : nullptr;
+      count_step(result, length, residual);
+      if ((n + 1) % every == 0 || n + 1 == grid.steps()) {
+        hooks.record(grid.time(n + 1));
+        result.last_recorded_time = grid.time(n + 1);
+      }
+      hooks.progress(static_cast<double>(n + 1) / static_cast<double>(grid.steps()), grid.time(n + 1));
     }
     if (result.status == ExecutionStatus::completed) {
       for (Slave* s : algorithm.slaves()) s->terminate();
@@ -166,6 +230,149 @@ ExecutionResult execute(Algorithm& algorithm, const ExecutionSettings& settings,
   }
   result.rejected_steps = stepper.rejected();
   return result;
+}
+
+ExecutionResult execute_adaptive(Algorithm& algorithm, const ExecutionSettings& settings, ExecutionHooks& hooks,
+                                 PowerBonds* bonds) {
+  const double t0 = settings.start_time, stop = settings.stop_time;
+  if (!std::isfinite(t0) || !std::isfinite(stop) || stop < t0)
+    throw Error("start and stop time must be finite and the stop time not before the start time");
+  if (bonds == nullptr || bonds->size() == 0)
+    throw Error("the adaptive algorithm controls the energy residual of power bonds, and the system declares none "
+                "(see master/README.md, \"Power bonds\"); use gauss-seidel or jacobi with a step size instead");
+  const double interval = settings.output_interval.value_or(0.0);
+  if (settings.output_interval && !(interval > 0.0 && std::isfinite(interval)))
+    throw Error("the output interval must be a positive number of seconds");
+  const double max_step = settings.max_step_size.value_or(settings.output_interval.value_or(settings.step_size));
+  const double min_step = settings.min_step_size;
+  if (!(min_step > 0.0) || !(max_step >= min_step) || !std::isfinite(max_step))
+    throw Error("the adaptive algorithm needs 0 < minimum step <= maximum step, not " + at_time(min_step) + " and " +
+                at_time(max_step) + " s");
+  if (!(settings.energy_tolerance > 0.0) || !(settings.relative_energy_tolerance >= 0.0) ||
+      !std::isfinite(settings.energy_tolerance) || !std::isfinite(settings.relative_energy_tolerance))
+    throw Error("the energy tolerance must be positive and the relative one >= 0");
+  for (Slave* s : algorithm.slaves())
+    if (!s->can_vary_step_size())
+      throw Error("the adaptive algorithm varies the communication step, and instance \"" + s->instance_name() +
+                  "\" cannot vary its step size (canHandleVariableCommunicationStepSize=\"false\"); use gauss-seidel or jacobi");
+  std::string why_not;
+  for (Slave* s : algorithm.slaves())
+    if (!s->can_save_state()) {
+      why_not = "instance \"" + s->instance_name() + "\" cannot get and set its state";
+      break;
+    }
+  if (!why_not.empty())
+    log_line("lwr-cosim: warning: " + why_not + ": steps are not rejected; the energy residual only sets the next step");
+  const bool can_roll_back = why_not.empty();
+
+  initialize(algorithm, settings, hooks);
+  ExecutionResult result;
+  hooks.record(t0);
+  result.last_recorded_time = t0;
+
+  double t = t0;
+  double h = std::clamp(settings.step_size, min_step, max_step);
+  std::size_t next_row = 1;  // rows at t0 + k T
+  bool warned = false;
+  std::size_t retries_here = 0;  // rejections of the step now being tried
+  try {
+    while (t < stop) {
+      if (hooks.stop_requested()) {
+        result.status = ExecutionStatus::interrupted;
+        result.message = "interrupted at t=" + at_time(t) + " s";
+        break;
+      }
+      const double target = interval > 0.0 ? std::min(stop, t0 + static_cast<double>(next_row) * interval) : stop;
+      const double remaining = target - t;
+      // The step ends on the target when it reaches it; what would leave less than a step is
+      // split in two, so that no sliver follows.
+      double h_step = h;
+      bool reaches = false;
+      if (h >= remaining * (1.0 - 1e-9)) {
+        h_step = remaining;
+        reaches = true;
+      } else if (2.0 * h > remaining) {
+        h_step = 0.5 * remaining;
+      }
+      const double t_end = reaches ? target : t + h_step;
+
+      if (can_roll_back) algorithm.save_state();
+      hooks.apply_inputs(t);
+      bonds->before_step();
+      const auto refusal = algorithm.step(t, h_step);
+      if (refusal && refusal->result == StepResult::terminated) {
+        ended_by(algorithm, refusal->slave, t, hooks, result);
+        break;
+      }
+      if (refusal) {
+        const std::string who = "instance \"" + algorithm.slaves()[refusal->slave]->instance_name() +
+                                "\" discarded the step from t=" + at_time(t) + " s by " + at_time(h_step) + " s";
+        if (!can_roll_back) throw Error(who + "; cannot retry it because " + why_not);
+        if (h_step <= min_step * (1.0 + 1e-9)) throw Error(who + ", at the minimum step; giving up");
+        algorithm.restore_state();
+        ++result.rejected_steps;
+        ++retries_here;
+        h = std::max(min_step, 0.5 * h_step);
+        if (settings.log_steps) log_line("lwr-cosim: step t=" + at_time(t) + " h=" + at_time(h_step) + " discarded");
+        continue;
+      }
+      const StepResidual& residual = bonds->after_step(h_step);
+      const double error = error_measure(residual, settings);
+      const bool at_minimum = h_step <= min_step * (1.0 + 1e-9);
+      if (error > 1.0 && can_roll_back && !at_minimum) {
+        algorithm.restore_state();
+        ++result.rejected_for_residual;
+        ++retries_here;
+        h = std::max(min_step, h_step * std::clamp(0.9 / std::sqrt(error), 0.1, 0.9));
+        if (settings.log_steps)
+          log_line("lwr-cosim: step t=" + at_time(t) + " h=" + at_time(h_step) + " energy residual " +
+                   at_time(residual.total) + " J rejected (error " + at_time(error) + ")");
+        continue;
+      }
+      if (error > 1.0) {
+        ++result.tolerance_not_met;
+        if (!warned && at_minimum) {
+          log_line("lwr-cosim: warning: at t=" + at_time(t) + " s the energy residual " + at_time(residual.total) +
+                   " J is above the tolerance at the minimum step " + at_time(min_step) +
+                   " s; accepted (the summary counts such steps)");
+          warned = true;
+        }
+      }
+      if (settings.log_steps)
+        log_line("lwr-cosim: step t=" + at_time(t) + " h=" + at_time(h_step) + " energy residual " +
+                 at_time(residual.total) + " J");
+      count_step(result, h_step, &residual);
+      t = t_end;
+      // The next step from this one's error, grown at most 2 times and not at all right after a
+      // rejection; a step shortened to reach the target keeps the proposal it was cut from.
+      const double growth = error > 0.0 ? 0.9 / std::sqrt(error) : 2.0;
+      double proposal = h_step * std::clamp(growth, 0.2, retries_here > 0 ? 1.0 : 2.0);
+      if (h_step < h && growth >= 1.0) proposal = std::max(proposal, h);
+      h = std::clamp(proposal, min_step, max_step);
+      retries_here = 0;
+      if (interval <= 0.0 || reaches) {
+        hooks.record(t);
+        result.last_recorded_time = t;
+        if (interval > 0.0) ++next_row;
+      }
+      hooks.progress((t - t0) / (stop - t0), t);
+    }
+    if (result.status == ExecutionStatus::completed) {
+      for (Slave* s : algorithm.slaves()) s->terminate();
+    }
+  } catch (const Error& e) {
+    result.status = ExecutionStatus::failed;
+    result.message = e.what();
+  }
+  return result;
+}
+
+}  // namespace
+
+ExecutionResult execute(Algorithm& algorithm, const ExecutionSettings& settings, ExecutionHooks& hooks,
+                        PowerBonds* bonds) {
+  return settings.adaptive ? execute_adaptive(algorithm, settings, hooks, bonds)
+                           : execute_fixed(algorithm, settings, hooks, bonds);
 }
 
 }  // namespace lwr::master

@@ -371,6 +371,18 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
       for (auto* d = u->FirstChildElement("DisplayUnit"); d; d = d->NextSiblingElement("DisplayUnit")) {
         unit.display_units.push_back(read.required(d, "name"));
       }
+      if (const XMLElement* b = u->FirstChildElement("BaseUnit")) {
+        UnitDefinition::Base base;
+        for (auto [name, exponent] : {std::pair{"kg", &base.kg}, {"m", &base.m}, {"s", &base.s}, {"A", &base.A},
+                                      {"K", &base.K}, {"mol", &base.mol}, {"cd", &base.cd}, {"rad", &base.rad}})
+          if (b->Attribute(name) != nullptr && b->QueryIntAttribute(name, exponent) != tinyxml2::XML_SUCCESS)
+            throw Error(origin + ", line " + std::to_string(b->GetLineNum()) + ": <BaseUnit " + name + "> is not an integer");
+        if (b->Attribute("factor") != nullptr && b->QueryDoubleAttribute("factor", &base.factor) != tinyxml2::XML_SUCCESS)
+          throw Error(origin + ", line " + std::to_string(b->GetLineNum()) + ": <BaseUnit factor> is not a number");
+        if (b->Attribute("offset") != nullptr && b->QueryDoubleAttribute("offset", &base.offset) != tinyxml2::XML_SUCCESS)
+          throw Error(origin + ", line " + std::to_string(b->GetLineNum()) + ": <BaseUnit offset> is not a number");
+        unit.base = base;
+      }
       md.unit_definitions.push_back(std::move(unit));
     }
   }

@@ -15,6 +15,13 @@ std::string effective_unit(const ModelDescription& md, const ScalarVariable& v) 
   return {};
 }
 
+/// The unit definition `name` of md, or null.
+const UnitDefinition* find_unit(const ModelDescription& md, const std::string& name) {
+  for (const auto& u : md.unit_definitions)
+    if (u.name == name) return &u;
+  return nullptr;
+}
+
 }  // namespace
 
 ValueType value_type_of(VariableType type) {
@@ -95,7 +102,87 @@ std::unique_ptr<System> System::from_structure(const SystemStructure& structure,
 
   check_connections(system->connections_, system->feedthroughs(),
                     [&](const VariableId& id) { return system->name_of(id); });
+  system->settings_.algorithm = structure.algorithm;
+  system->settings_.output_interval = structure.output_interval;
+  system->settings_.energy_tolerance = structure.energy_tolerance;
+  system->settings_.relative_energy_tolerance = structure.relative_energy_tolerance;
+  system->settings_.min_step_size = structure.min_step_size;
+  system->settings_.max_step_size = structure.max_step_size;
+  for (const auto& bond : structure.bonds) system->add_bond(bond);
   return system;
+}
+
+// A bond's port pairs an effort with a flow across two components: the effort is an output of
+// one side connected to an input of the other, the flow an output of that other side connected
+// back to the first, both Reals, and effort x flow must be a power (their units' BaseUnits add
+// up to kg m^2 s^-3; radians count as dimensionless, so N.m x rad/s is a power). An applied
+// effort, when named, is an output of the flow's side in the effort's unit.
+void System::add_bond(const SsdPowerBond& bond) {
+  Bond resolved{bond.name, {}};
+  for (const SsdBondPort& port : bond.ports) {
+    const std::string where = "power bond \"" + bond.name + "\" (line " + std::to_string(port.line) + "): ";
+    auto variable = [&](const std::string& name, const char* role) {
+      try {
+        return find(name);
+      } catch (const Error& e) {
+        throw Error(where + "the " + role + " \"" + name + "\": " + e.what());
+      }
+    };
+    const Variable effort = variable(port.effort, "effort");
+    const Variable flow = variable(port.flow, "flow");
+    for (const auto& [v, role] : {std::pair{effort, "effort"}, std::pair{flow, "flow"}}) {
+      if (v.variable->causality != Causality::output || v.variable->type != VariableType::real)
+        throw Error(where + "the " + role + " " + name_of(v) + " is not a Real output");
+    }
+    if (effort.component == flow.component)
+      throw Error(where + "the effort and the flow belong to the same component; a bond joins two");
+    auto connected_to = [&](const Variable& output, std::size_t component) {
+      const VariableId id = id_of(output);
+      for (const Connection& c : connections_)
+        if (c.source == id && c.target.slave == component) return true;
+      return false;
+    };
+    if (!connected_to(effort, flow.component))
+      throw Error(where + "no connection takes the effort " + name_of(effort) + " to component \"" +
+                  components_[flow.component].name + "\"");
+    if (!connected_to(flow, effort.component))
+      throw Error(where + "no connection takes the flow " + name_of(flow) + " to component \"" +
+                  components_[effort.component].name + "\"");
+
+    const ModelDescription& effort_md = components_[effort.component].fmu->model_description();
+    const ModelDescription& flow_md = components_[flow.component].fmu->model_description();
+    const std::string effort_unit = effective_unit(effort_md, *effort.variable);
+    const std::string flow_unit = effective_unit(flow_md, *flow.variable);
+    const UnitDefinition* eu = find_unit(effort_md, effort_unit);
+    const UnitDefinition* fu = find_unit(flow_md, flow_unit);
+    if (eu == nullptr || !eu->base || fu == nullptr || !fu->base)
+      throw Error(where + "cannot check that effort x flow is a power: " +
+                  (eu == nullptr || !eu->base ? name_of(effort) : name_of(flow)) +
+                  " has no unit with a BaseUnit definition");
+    const auto& a = *eu->base;
+    const auto& b = *fu->base;
+    if (a.kg + b.kg != 1 || a.m + b.m != 2 || a.s + b.s != -3 || a.A + b.A != 0 || a.K + b.K != 0 ||
+        a.mol + b.mol != 0 || a.cd + b.cd != 0 || a.offset != 0.0 || b.offset != 0.0)
+      throw Error(where + "the effort " + name_of(effort) + " [" + effort_unit + "] times the flow " + name_of(flow) +
+                  " [" + flow_unit + "] is not a power [W]: pair a force with a velocity or a moment with an "
+                  "angular velocity");
+    BondPort resolved_port{id_of(effort), id_of(flow), std::nullopt, a.factor * b.factor};
+    if (!port.applied_effort.empty()) {
+      const Variable applied = variable(port.applied_effort, "applied effort");
+      if (applied.component != flow.component || applied.variable->causality != Causality::output ||
+          applied.variable->type != VariableType::real)
+        throw Error(where + "the applied effort " + name_of(applied) + " is not a Real output of component \"" +
+                    components_[flow.component].name + "\"");
+      const std::string applied_unit =
+          effective_unit(components_[applied.component].fmu->model_description(), *applied.variable);
+      if (applied_unit != effort_unit)
+        throw Error(where + "the applied effort " + name_of(applied) + " is in \"" + applied_unit +
+                    "\", the effort in \"" + effort_unit + "\"");
+      resolved_port.applied_effort = id_of(applied);
+    }
+    resolved.ports.push_back(resolved_port);
+  }
+  bonds_.push_back(std::move(resolved));
 }
 
 void System::connect(const SsdConnection& c) {
@@ -249,6 +336,54 @@ void System::set_start_value(const std::string& name, const std::string& value) 
       slave.set_string(&vr, 1, &value);
       break;
   }
+}
+
+namespace {
+
+/// '*' any run of characters, '?' one; the rest literal.
+bool glob_match(const char* pattern, const char* text) {
+  const char* star = nullptr;
+  const char* resume = nullptr;
+  while (*text != '\0') {
+    if (*pattern == '*') {
+      star = pattern++;
+      resume = text;
+    } else if (*pattern == '?' || *pattern == *text) {
+      ++pattern;
+      ++text;
+    } else if (star != nullptr) {
+      pattern = star + 1;
+      text = ++resume;
+    } else {
+      return false;
+    }
+  }
+  while (*pattern == '*') ++pattern;
+  return *pattern == '\0';
+}
+
+}  // namespace
+
+std::vector<ObservedVariable> System::observed_variables(const std::vector<std::string>& patterns) const {
+  if (patterns.empty()) return observed_outputs();
+  std::vector<ObservedVariable> list;
+  std::vector<bool> used(patterns.size(), false);
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    for (const auto& v : components_[k].fmu->model_description().variables) {
+      if (v.type == VariableType::string) continue;
+      const std::string name = name_of(Variable{k, &v});
+      bool match = false;
+      for (std::size_t i = 0; i < patterns.size(); ++i)
+        if (name == patterns[i] || glob_match(patterns[i].c_str(), name.c_str())) {
+          used[i] = true;
+          match = true;
+        }
+      if (match) list.push_back({components_[k].slave.get(), value_type_of(v.type), v.value_reference, name});
+    }
+  }
+  for (std::size_t i = 0; i < patterns.size(); ++i)
+    if (!used[i]) throw Error("the output variable pattern \"" + patterns[i] + "\" matches no variable (String variables are not recorded)");
+  return list;
 }
 
 std::vector<ObservedVariable> System::observed_outputs() const {

@@ -204,11 +204,31 @@ SystemStructure parse_system_structure(const std::string& xml_text,
       if (settings == nullptr) read.fail(a, "the org.lwr-cosim annotation has no <CoSimulation>");
       s.default_experiment.step_size = read.real(settings, "stepSize");
       if (const char* algorithm = settings->Attribute("algorithm")) {
-        if (std::string(algorithm) != "gauss-seidel" && std::string(algorithm) != "jacobi") {
-          read.fail(settings, std::string("algorithm=\"") + algorithm +
-                                  "\" is neither gauss-seidel nor jacobi");
+        const std::string name = algorithm;
+        if (name != "gauss-seidel" && name != "jacobi" && name != "adaptive") {
+          read.fail(settings, "algorithm=\"" + name + "\" is neither gauss-seidel, jacobi nor adaptive");
         }
-        s.algorithm = algorithm;
+        s.algorithm = name;
+      }
+      s.output_interval = read.real(settings, "outputInterval");
+      s.energy_tolerance = read.real(settings, "energyTolerance");
+      s.relative_energy_tolerance = read.real(settings, "relativeEnergyTolerance");
+      s.min_step_size = read.real(settings, "minStepSize");
+      s.max_step_size = read.real(settings, "maxStepSize");
+      for (const XMLElement* b : children(a, "PowerBond")) {
+        SsdPowerBond bond;
+        bond.line = b->GetLineNum();
+        bond.name = read.required(b, "name");
+        for (const XMLElement* p : children(b, "Port")) {
+          SsdBondPort port;
+          port.line = p->GetLineNum();
+          port.effort = read.required(p, "effort");
+          port.flow = read.required(p, "flow");
+          if (const char* applied = p->Attribute("appliedEffort")) port.applied_effort = applied;
+          bond.ports.push_back(std::move(port));
+        }
+        if (bond.ports.empty()) read.fail(b, "the power bond \"" + bond.name + "\" has no <Port>");
+        s.bonds.push_back(std::move(bond));
       }
     }
   }

@@ -36,7 +36,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             "a relative source was not resolved against the .ssd's folder");
   }
   if (s.algorithm) {
-    require(*s.algorithm == "gauss-seidel" || *s.algorithm == "jacobi", "an unknown algorithm was accepted");
+    require(*s.algorithm == "gauss-seidel" || *s.algorithm == "jacobi" || *s.algorithm == "adaptive",
+            "an unknown algorithm was accepted");
   }
   return 0;
 }

@@ -62,11 +62,25 @@ std::vector<std::size_t> gauss_seidel_order(std::size_t slave_count,
                                             const std::vector<Connection>& connections,
                                             const std::vector<Feedthrough>& feedthroughs);
 
+/// Where the algorithm keeps the latest value of a Real output it reads.
+struct ValueHandle {
+  std::size_t slave = 0;
+  std::size_t index = 0;
+};
+
 class Algorithm {
  public:
   /// `order` is the Gauss-Seidel order; Jacobi uses it only to pass initial values.
+  /// `monitored`: Real outputs read with the connected ones after every step (one
+  /// fmi2GetReal per slave for all of them), for the power bonds.
   Algorithm(std::vector<Slave*> slaves, const std::vector<Connection>& connections,
-            AlgorithmKind kind, std::vector<std::size_t> order);
+            AlgorithmKind kind, std::vector<std::size_t> order,
+            const std::vector<VariableId>& monitored = {});
+
+  /// The handle of a Real output that is connected or monitored; throws Error otherwise.
+  ValueHandle handle(const VariableId& output) const;
+  /// Its latest value: as read after the last step (or in initialization).
+  double value(const ValueHandle& h) const { return ports_[h.slave].reals.outputs[h.index]; }
 
   AlgorithmKind kind() const { return kind_; }
   const std::vector<std::size_t>& order() const { return order_; }

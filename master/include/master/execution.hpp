@@ -7,12 +7,26 @@
 // step size, all slaves go back to the start of the step and cover it in two halves, each of
 // which may be halved again, at most `max_step_halvings` times; the sub-step times are
 // t_n + k h / 2^m, exact in binary. Otherwise the run stops and says why.
+//
+// The adaptive algorithm (ExecutionSettings::adaptive) steps Gauss-Seidel with steps it
+// chooses from the energy residual of the power bonds (power_bond.hpp): after each step, the
+// error measure is the largest over the bonds of |dE| / (energy_tolerance + relative x the
+// energy through the bond). Above 1 the step is rejected, every slave is put back to its start
+// and the step is redone shorter; at or below 1 it is accepted and the next step is chosen from
+// it (step ~ error^(-1/2), as the residual of a held effort is second order in the step), grown
+// at most 2 times per step, never below min_step_size nor above max_step_size. A step that
+// cannot meet the tolerance at the minimum step is accepted with a warning. Slaves that cannot
+// save their state are stepped without rejection (the residual then only sets the next step).
+//
+// With an output interval T, rows are recorded at t0 + k T (k an integer), the slaves stepping
+// to each of these times exactly, whatever the steps; without, at every communication point.
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "master/algorithm.hpp"
+#include "master/power_bond.hpp"
 
 namespace lwr::master {
 
@@ -22,6 +36,16 @@ struct ExecutionSettings {
   double step_size = 1e-3;  ///< communication step h [s]
   std::optional<double> tolerance;
   int max_step_halvings = 10;
+  /// Rows at t0 + k T [s]; unset: at every communication point. The fixed-step algorithms need
+  /// T to be a whole number of steps.
+  std::optional<double> output_interval;
+  bool adaptive = false;             ///< the adaptive algorithm; step_size is its first step
+  double energy_tolerance = 1e-4;    ///< [J] per step and bond
+  double relative_energy_tolerance = 0.0;  ///< of the energy through the bond in the step
+  double min_step_size = 1e-8;       ///< [s]
+  std::optional<double> max_step_size;  ///< [s]; unset: the output interval, else the step size
+  /// Log every step (time, size, residual, accepted or not) on stderr.
+  bool log_steps = false;
 };
 
 /// What the execution calls out to at its points in time.
@@ -34,8 +58,8 @@ class ExecutionHooks {
   virtual void record(double /*time*/) {}
   /// Polled once per communication step; true stops the run cleanly (SIGINT).
   virtual bool stop_requested() { return false; }
-  /// The fraction of the interval done, in [0, 1].
-  virtual void progress(double /*fraction*/) {}
+  /// The fraction of the interval done, in [0, 1], and the time reached [s].
+  virtual void progress(double /*fraction*/, double /*time*/) {}
 };
 
 enum class ExecutionStatus { completed, failed, interrupted };
@@ -49,7 +73,21 @@ struct ExecutionResult {
   std::size_t steps = 0;
   /// steps that were rolled back and retried in halves
   std::size_t rejected_steps = 0;
+  /// adaptive: steps rejected for their energy residual (and redone shorter)
+  std::size_t rejected_for_residual = 0;
+  /// adaptive: accepted steps whose residual was above the tolerance at the minimum step
+  std::size_t tolerance_not_met = 0;
+  double smallest_step = 0.0;  ///< of the accepted steps [s]
+  double largest_step = 0.0;
+  /// with power bonds: the largest |dE| of an accepted step (all bonds summed) and the sum of dE
+  bool residual_measured = false;
+  double largest_residual = 0.0;  ///< [J]
+  double total_residual = 0.0;    ///< [J]
 };
+
+/// "8123 steps (12 rejected), smallest 1.2e-05 s, largest 0.001 s, largest energy residual
+/// 3.1e-04 J" for a result.
+std::string step_summary(const ExecutionResult& result);
 
 /// Number of communication steps and the time of point n for the settings. Throws Error on a
 /// non-positive step or a stop time before the start time.
@@ -77,6 +115,6 @@ class TimeGrid {
 /// terminates them. Errors after the first recorded row do not throw: they end the run with
 /// status failed and a message, so that the caller can say how far the output goes.
 ExecutionResult execute(Algorithm& algorithm, const ExecutionSettings& settings,
-                        ExecutionHooks& hooks);
+                        ExecutionHooks& hooks, PowerBonds* bonds = nullptr);
 
 }  // namespace lwr::master

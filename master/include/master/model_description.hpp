@@ -87,6 +87,14 @@ struct DefaultExperiment {
 struct UnitDefinition {
   std::string name;
   std::vector<std::string> display_units;
+  /// <BaseUnit>: exponents of kg, m, s, A, K, mol, cd, rad, and value_SI = factor * value +
+  /// offset; unset when the unit has no BaseUnit element.
+  struct Base {
+    int kg = 0, m = 0, s = 0, A = 0, K = 0, mol = 0, cd = 0, rad = 0;
+    double factor = 1.0;
+    double offset = 0.0;
+  };
+  std::optional<Base> base;
 };
 
 struct SimpleType {

@@ -56,19 +56,43 @@ class System {
   void set_start_value(const std::string& name, const std::string& value);
   /// Every output of every component that a CSV can hold (not Strings), in file order.
   std::vector<ObservedVariable> observed_outputs() const;
+  /// The variables (of any causality, not Strings) whose names match one of the patterns, in
+  /// file order: a name as name_of writes it, or a glob in which '*' matches any run of
+  /// characters and '?' one character (everything else, brackets too, stands for itself, so
+  /// "arm.q[1]" is the variable and "arm.q[*]" all of q). Throws Error for a pattern that
+  /// matches nothing. No patterns: observed_outputs().
+  std::vector<ObservedVariable> observed_variables(const std::vector<std::string>& patterns) const;
   /// The experiment of the .ssd, or of the single FMU's model description.
   const DefaultExperiment& default_experiment() const { return default_experiment_; }
   const std::optional<std::string>& default_algorithm() const { return default_algorithm_; }
+  /// The .ssd's annotation settings of the adaptive algorithm (unset where it gives none).
+  const SystemStructure& structure_settings() const { return settings_; }
+
+  /// A power bond between two components, checked (see bond_checks() in system.cpp).
+  struct BondPort {
+    VariableId effort;   ///< output of one side, fed into the other
+    VariableId flow;     ///< output of the other side, fed into the first
+    std::optional<VariableId> applied_effort;  ///< output of the flow's side
+    double power_factor = 1.0;  ///< effort * flow * this = power in W (the units' SI factors)
+  };
+  struct Bond {
+    std::string name;
+    std::vector<BondPort> ports;
+  };
+  const std::vector<Bond>& bonds() const { return bonds_; }
 
  private:
   System() = default;
   void connect(const SsdConnection& connection);
+  void add_bond(const SsdPowerBond& bond);
 
   std::vector<Component> components_;
   std::vector<Connection> connections_;
   bool qualified_names_ = true;
   DefaultExperiment default_experiment_;
   std::optional<std::string> default_algorithm_;
+  SystemStructure settings_;  ///< only the annotation's settings are kept
+  std::vector<Bond> bonds_;
 };
 
 }  // namespace lwr::master

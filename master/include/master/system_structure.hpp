@@ -12,6 +12,17 @@
 //     </ssc:Annotations>
 //   </ssd:DefaultExperiment>
 //
+// The same annotation may carry the adaptive algorithm's settings and the power bonds, each a
+// set of ports that pair an effort with a flow (see master/README.md, "Power bonds"):
+//
+//   <lwr:CoSimulation algorithm="adaptive" stepSize="1e-3" outputInterval="1e-3"
+//                     energyTolerance="1e-4" relativeEnergyTolerance="0" minStepSize="1e-6"
+//                     maxStepSize="1e-3"/>
+//   <lwr:PowerBond name="link[1]">
+//     <lwr:Port effort="contact.body[1].f[1]" flow="arm.link[1].v[1]"
+//               appliedEffort="arm.link[1].port_f[1]"/>
+//   </lwr:PowerBond>
+//
 // Elements are matched by local name, so any namespace prefixes work. What is outside this
 // subset (nested systems, system-level connectors, external parameter files, signal
 // dictionaries) is refused with an error rather than ignored.
@@ -56,13 +67,32 @@ struct SsdConnection {
   int line = 0;
 };
 
+/// One port of a power bond: names written "element.connector".
+struct SsdBondPort {
+  std::string effort;          ///< an output whose connection feeds the flow's element
+  std::string flow;            ///< an output whose connection feeds the effort's element
+  std::string applied_effort;  ///< optional: an output of the flow's element, the effort it applied
+  int line = 0;
+};
+
+struct SsdPowerBond {
+  std::string name;
+  std::vector<SsdBondPort> ports;
+  int line = 0;
+};
+
 struct SystemStructure {
   std::string name;
   std::string system_name;
   std::vector<SsdComponent> components;
   std::vector<SsdConnection> connections;
   DefaultExperiment default_experiment;  ///< start, stop, and step size from the annotation
-  std::optional<std::string> algorithm;  ///< "gauss-seidel" or "jacobi" from the annotation
+  std::optional<std::string> algorithm;  ///< "gauss-seidel", "jacobi" or "adaptive" from the annotation
+  std::optional<double> output_interval;            ///< [s]
+  std::optional<double> energy_tolerance;           ///< [J] per step and bond
+  std::optional<double> relative_energy_tolerance;  ///< of the energy through the bond in the step
+  std::optional<double> min_step_size, max_step_size;  ///< [s]
+  std::vector<SsdPowerBond> bonds;
 };
 
 /// Parses .ssd text; `directory` resolves the component sources, `origin` names the file.
