@@ -29,7 +29,11 @@ ArmDynamics::ArmDynamics(physics::SerialChain chain)
   applied_.resize(n);
   J_link_.resize(6, n);
   J_point_.resize(3, n);
+  contacts_.resize(n);
+  X_C_.resize(n);
+  evaluated_x_.resize(2 * n);
   a_.resize(n);
+  b_.resize(n);
 }
 
 void ArmDynamics::begin_step(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
@@ -46,11 +50,15 @@ void ArmDynamics::begin_step(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     const physics::Pose X = physics::com_pose(chain_, ws_, k);
     for (int m = 0; m < contact::kContactSlots; ++m) p0_[k][m] = X.transform_point(slots[k][m].point_C);
   }
-  slot_wrenches(t, false);
+  evaluated_ = false;
+  evaluated_ = false;  // new slots and a new start: nothing kept from the last step
+  for (int k = 0; k < n; ++k) offset_[k] = physics::Wrench{};
+  evaluate_slots(t, x);
   for (int k = 0; k < n; ++k) {
     offset_[k].moment = wrenches[k].moment - slot_wrench_[k].moment;
     offset_[k].force = wrenches[k].force - slot_wrench_[k].force;
   }
+  evaluated_ = false;  // applied_ was computed with the zero offsets
 }
 
 void ArmDynamics::save_step_start(double* out) const {
@@ -64,6 +72,7 @@ void ArmDynamics::save_step_start(double* out) const {
 }
 
 void ArmDynamics::restore_step_start(const double* in) {
+  evaluated_ = false;
   slots_active_ = *in++ != 0.0;
   t0_ = *in++;
   for (int k = 0; k < chain_.dof(); ++k) {
@@ -79,14 +88,46 @@ void ArmDynamics::restore_step_start(const double* in) {
 
 const std::vector<physics::Wrench>& ArmDynamics::applied_wrenches(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
   if (!slots_active_) return wrenches;
+  evaluate_slots(t, x);
+  return applied_;
+}
+
+void ArmDynamics::evaluate_slots(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  // The stiff rate and the Jacobian are taken at the state the step's first stage was just
+  // evaluated at: the kinematics and contacts of that evaluation are kept for them.
+  if (evaluated_ && t == evaluated_t_ && x == evaluated_x_) return;
   const int n = chain_.dof();
   physics::forward_kinematics(chain_, ws_, x.head(n), x.tail(n));
-  slot_wrenches(t, false);
   for (int k = 0; k < n; ++k) {
-    applied_[k].moment = offset_[k].moment + slot_wrench_[k].moment;
-    applied_[k].force = offset_[k].force + slot_wrench_[k].force;
+    physics::Wrench& W = slot_wrench_[k];
+    W.moment.setZero();
+    W.force.setZero();
+    bool any = false;
+    for (const contact::ContactSlot& s : slots[k]) any = any || s.active();
+    if (any) {
+      X_C_[k] = physics::com_pose(chain_, ws_, k);
+      const physics::Twist T = physics::com_twist(chain_, ws_, k);
+      for (int m = 0; m < contact::kContactSlots; ++m) {
+        const contact::ContactSlot& s = slots[k][m];
+        contact::SlotContact& c = contacts_[k][m];
+        if (!s.active()) {
+          c = contact::SlotContact{};
+          continue;
+        }
+        c = contact::slot_contact(law, s, p0_[k][m], t - t0_, X_C_[k], T.angular, T.linear);
+        if (!(c.depth > 0.0)) continue;
+        // The force at the slot's point, as a wrench about the CoM in C.
+        const physics::Vec3 F_C = X_C_[k].R.transpose() * c.force.force_on_B;
+        W.force += F_C;
+        W.moment += s.point_C.cross(F_C);
+      }
+    }
+    applied_[k].moment = offset_[k].moment + W.moment;
+    applied_[k].force = offset_[k].force + W.force;
   }
-  return applied_;
+  evaluated_ = true;
+  evaluated_t_ = t;
+  evaluated_x_ = x;
 }
 
 void ArmDynamics::point_jacobian(const physics::Vec3& r_C) {
@@ -94,41 +135,32 @@ void ArmDynamics::point_jacobian(const physics::Vec3& r_C) {
   J_point_.noalias() = J_link_.bottomRows(3) - physics::skew(r_C) * J_link_.topRows(3);
 }
 
-void ArmDynamics::slot_wrenches(double t, bool jacobian) {
+void ArmDynamics::add_slot_jacobian() {
   const int n = chain_.dof();
   for (int k = 0; k < n; ++k) {
-    physics::Wrench& W = slot_wrench_[k];
-    W.moment.setZero();
-    W.force.setZero();
-    bool any = false;
-    for (const contact::ContactSlot& s : slots[k]) any = any || s.active();
-    if (!any) continue;
-    const physics::Pose X = physics::com_pose(chain_, ws_, k);
-    const physics::Twist T = physics::com_twist(chain_, ws_, k);
     bool jacobian_done = false;
+    const physics::Pose& X = X_C_[k];
     for (int m = 0; m < contact::kContactSlots; ++m) {
       const contact::ContactSlot& s = slots[k][m];
-      if (!s.active()) continue;
-      const contact::SlotContact c = contact::slot_contact(law, s, p0_[k][m], t - t0_, X, T.angular, T.linear);
-      if (!(c.depth > 0.0)) continue;
-      // The force at the slot's point, as a wrench about the CoM in C.
-      const physics::Vec3 F_C = X.R.transpose() * c.force.force_on_B;
-      W.force += F_C;
-      W.moment += s.point_C.cross(F_C);
-      if (!jacobian || c.force.normal_force <= 0.0) continue;
+      const contact::SlotContact& c = contacts_[k][m];
+      if (!s.active() || c.force.normal_force <= 0.0) continue;
       if (!jacobian_done) {
         physics::link_jacobian(chain_, ws_, k, J_link_);
         jacobian_done = true;
       }
-      // The point's velocity in C is J_v qd + omega x r = (J_v - [r]x J_omega) qd.
       point_jacobian(s.point_C);
       const physics::Vec3 n_C = X.R.transpose() * s.normal_W;
       a_.noalias() = J_point_.transpose() * n_C;  // d depth / d q = -a
       K_.noalias() += c.normal_stiffness * (a_ * a_.transpose());
       D_.noalias() += c.normal_damping * (a_ * a_.transpose());
-      // Friction as a damper in the tangent plane: J^T (I - n n^T) J = J^T J - a a^T.
-      D_.noalias() += c.friction_damping * (J_point_.transpose() * J_point_);
-      D_.noalias() -= c.friction_damping * (a_ * a_.transpose());
+      // Friction as a damper in the tangent plane, J^T (I - n n^T) J = J^T J - a a^T across
+      // the sliding direction e, and along it (b = J^T e) with its own slope.
+      D_.noalias() += c.friction_damping_across * (J_point_.transpose() * J_point_);
+      D_.noalias() -= c.friction_damping_across * (a_ * a_.transpose());
+      if (!c.sliding_direction_W.isZero(0.0)) {
+        b_.noalias() = J_point_.transpose() * (X.R.transpose() * c.sliding_direction_W);
+        D_.noalias() += (c.friction_damping_along - c.friction_damping_across) * (b_ * b_.transpose());
+      }
       has_stiffness_ = true;
     }
   }
@@ -155,8 +187,8 @@ int ArmDynamics::set_jacobian_point(double t, const Eigen::Ref<const Eigen::Vect
   }
   if (slots_active_) {
     // The contacts' springs, dampers and friction, through each point's Jacobian.
-    physics::forward_kinematics(chain_, ws_, x.head(n), x.tail(n));
-    slot_wrenches(t, true);
+    evaluate_slots(t, x);
+    add_slot_jacobian();
   }
   return 0;
 }
@@ -177,16 +209,14 @@ double ArmDynamics::stiff_rate(double t, const Eigen::Ref<const Eigen::VectorXd>
   if (!slots_active_) return fastest;
   // A contact on the joints' articulated inertias: its inverse mass along a direction u of the
   // point taken as sum_j (J_j . u)^2 / D_j.
-  physics::forward_kinematics(chain_, ws_, x.head(n), x.tail(n));
+  evaluate_slots(t, x);
   for (int k = 0; k < n; ++k) {
     bool jacobian_done = false;
-    const physics::Pose X = physics::com_pose(chain_, ws_, k);
-    const physics::Twist T = physics::com_twist(chain_, ws_, k);
+    const physics::Pose& X = X_C_[k];
     for (int m = 0; m < contact::kContactSlots; ++m) {
       const contact::ContactSlot& s = slots[k][m];
-      if (!s.active()) continue;
-      const contact::SlotContact c = contact::slot_contact(law, s, p0_[k][m], t - t0_, X, T.angular, T.linear);
-      if (c.force.normal_force <= 0.0) continue;
+      const contact::SlotContact& c = contacts_[k][m];
+      if (!s.active() || c.force.normal_force <= 0.0) continue;
       if (!jacobian_done) {
         physics::link_jacobian(chain_, ws_, k, J_link_);
         jacobian_done = true;
@@ -200,7 +230,8 @@ double ArmDynamics::stiff_rate(double t, const Eigen::Ref<const Eigen::VectorXd>
         tangent_inverse_mass += (J_point_.col(j).squaredNorm() - along * along) * ws_.D_inverse[j];
       }
       fastest = std::max({fastest, std::sqrt(std::max(0.0, c.normal_stiffness) * normal_inverse_mass),
-                          c.normal_damping * normal_inverse_mass, c.friction_damping * tangent_inverse_mass});
+                          c.normal_damping * normal_inverse_mass,
+                          std::max(c.friction_damping_along, c.friction_damping_across) * tangent_inverse_mass});
     }
   }
   return fastest;

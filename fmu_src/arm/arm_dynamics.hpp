@@ -111,9 +111,16 @@ class ArmDynamics final : public integrator::OdeSystem {
   physics::VectorX qdd_;
   Eigen::VectorXd xdot_;  ///< scratch of fastest_joint_rate()
 
-  /// The slots' wrenches at (t, x) into slot_wrench_, after forward kinematics at x. With
-  /// `jacobian`, their stiffness and damping are added to K_ and D_.
-  void slot_wrenches(double t, bool jacobian);
+  /// Forward kinematics at x and the slots' contacts at (t, x): contacts_, slot_wrench_ and
+  /// applied_ (kept until (t, x) or the slots change).
+  void evaluate_slots(double t, const Eigen::Ref<const Eigen::VectorXd>& x);
+  /// The contacts' stiffness and damping of the last evaluate_slots() added to K_ and D_.
+  void add_slot_jacobian();
+  std::vector<std::array<contact::SlotContact, contact::kContactSlots>> contacts_;
+  std::vector<physics::Pose> X_C_;  ///< CoM poses of the links with slots, at the evaluated state
+  bool evaluated_ = false;
+  double evaluated_t_ = 0.0;
+  Eigen::VectorXd evaluated_x_;
 
   bool slots_active_ = false;
   double t0_ = 0.0;  ///< start of the step [s]
@@ -121,7 +128,7 @@ class ArmDynamics final : public integrator::OdeSystem {
   std::vector<physics::Wrench> slot_wrench_, offset_, applied_;
   physics::MatrixX J_link_;  ///< scratch: a link's Jacobian
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_point_;  ///< scratch: a point's, in its link's C
-  physics::VectorX a_;
+  physics::VectorX a_, b_;
   /// J_point_ for the point r_C (in C) of the link whose Jacobian is in J_link_.
   void point_jacobian(const physics::Vec3& r_C);
 

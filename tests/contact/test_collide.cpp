@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include <random>
+
+#include "lwr/contact/bounds.hpp"
 #include "lwr/contact/collide.hpp"
 #include "lwr/contact/distance.hpp"
 
@@ -137,6 +140,62 @@ TEST(Collide, PlaneMustComeFirst) {
   std::vector<ContactPoint> c;
   EXPECT_THROW(collide(Shape::sphere(0.1), Pose::Identity(), Shape::plane(), Pose::Identity(), c), std::invalid_argument);
   EXPECT_THROW(collide(Shape::plane(), Pose::Identity(), Shape::plane(), Pose::Identity(), c), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lwr::contact
+
+namespace lwr::contact {
+namespace {
+
+// A capsule, cylinder or box over the middle of a box's face, a few millimetres in or out of
+// it, in random orientations: the face acts as a plane, and its deepest point is GJK/EPA's
+// signed distance (to their tolerance), along the face's normal; speculative points (margin)
+// appear only within the margin. Near an edge the face is not used (GJK/EPA decides).
+TEST(BoxFace, AShapeOverAFaceTouchesAsOnAPlaneAndAgreesWithGjkEpa) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Shape table = Shape::box(Vec3(0.8, 1.2, 0.04));  // edge lengths: the face is 0.02 m above its centre
+  const Pose X_WT = rotated(Vec3(0.3, -0.2, 1.0), 0.7, Vec3(0.65, 0.0, 0.28));
+  const Vec3 up = X_WT.R.col(2);
+  const Shape shapes[] = {Shape::capsule(0.05, 0.2), Shape::cylinder(0.07, 0.208), Shape::box(Vec3(0.1, 0.16, 0.06))};
+  int touching = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const Shape& b = shapes[trial % 3];
+    const Pose R{physics::rotation_about(Vec3(unit(rng), unit(rng), unit(rng)).normalized(), 3.0 * unit(rng)), Vec3::Zero()};
+    // Placed over the face's middle, then moved along the normal to a gap in [-4, 4] mm.
+    Pose X_WB{R.R, X_WT.transform_point(Vec3(0.2 * unit(rng), 0.3 * unit(rng), 0.02))};
+    const double lowest = -half_width(b, X_WB, up);
+    const double gap = 0.004 * unit(rng);
+    X_WB.p += (gap - lowest) * up;
+    std::vector<ContactPoint> points;
+    ASSERT_TRUE(box_face_contacts(table, X_WT, b, X_WB, points, 0.005)) << trial;
+    const Proximity p = signed_distance(table, X_WT, b, X_WB);
+    ASSERT_FALSE(points.empty()) << trial;  // within the margin either way
+    double deepest = -1.0;
+    for (const ContactPoint& c : points) {
+      EXPECT_TRUE(c.normal_W.isApprox(up, 1e-12));
+      EXPECT_GT(c.depth, -0.005);
+      deepest = std::max(deepest, c.depth);
+    }
+    EXPECT_NEAR(deepest, -gap, 1e-12) << trial;
+    EXPECT_NEAR(deepest, -p.distance, 1e-7) << trial;
+    if (deepest > 0.0) {
+      ++touching;
+      EXPECT_TRUE(p.normal_W.isApprox(up, 1e-5)) << trial;
+      // With the margin 0, the touching ones only.
+      std::vector<ContactPoint> c;
+      ASSERT_TRUE(box_face_contacts(table, X_WT, b, X_WB, c));
+      EXPECT_EQ(c.size(), static_cast<std::size_t>(std::count_if(points.begin(), points.end(),
+                                                                 [](const ContactPoint& x) { return x.depth > 0.0; })));
+    }
+  }
+  EXPECT_GT(touching, 200);
+  // Over the edge of the face: not a face contact.
+  Pose X_WB{Mat3::Identity(), X_WT.transform_point(Vec3(0.39, 0.0, 0.02 + 0.05))};
+  std::vector<ContactPoint> points;
+  EXPECT_FALSE(box_face_contacts(table, X_WT, Shape::cylinder(0.07, 0.104), X_WB, points, 0.005));
+  EXPECT_TRUE(points.empty());
 }
 
 }  // namespace

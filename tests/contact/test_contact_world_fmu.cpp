@@ -122,9 +122,10 @@ TEST_F(ContactWorldFmu, DefaultSceneHoldsTheArmAndTheTable) {
   ASSERT_EQ(i->set_real(vr("body[7].p[3]"), 0.8), fmi2OK);
   EXPECT_EQ(i->integer(vr("body[7].contacts")), 0);
   // Lowered until its cylinder (radius 0.04 m, axis vertical, length 0.05 m) sits 1 mm into
-  // the table top at z = 0.30 m (a box: one contact point per shape pair, at the deepest).
+  // the table top at z = 0.30 m: over the middle of the top face it stands on the face as on a
+  // plane, on the three rim points of its cap (box_face_contacts), all 1 mm deep.
   ASSERT_EQ(i->set_real(vr("body[7].p[3]"), 0.30 + 0.025 - 0.001), fmi2OK);
-  EXPECT_EQ(i->integer(vr("body[7].contacts")), 1);
+  EXPECT_EQ(i->integer(vr("body[7].contacts")), 3);
   EXPECT_NEAR(i->real(vr("body[7].penetration")), 0.001, 1e-9);
   EXPECT_GT(i->real(vr("body[7].f[3]")), 0.0);
 }

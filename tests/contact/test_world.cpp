@@ -198,7 +198,7 @@ TEST(World, TheArmSceneHasNoSelfContactAtRestPoses) {
 }
 
 /// What World::evaluate computed before it had a broad phase beyond bounding spheres: every
-/// pair's narrow phase, in the World's order (obstacles against bodies, then bodies against
+/// pair's narrow phase (an obstacle's box face as a plane where box_face_contacts applies), in the World's order (obstacles against bodies, then bodies against
 /// bodies of higher index), the forces summed in that order. The oracle of the tests below.
 struct EveryPair {
   std::vector<BodyContacts> bodies;
@@ -223,7 +223,11 @@ EveryPair every_pair(const Scene& scene, const std::vector<BodyMotion>& motions,
   };
   const auto pair = [&](int body_a, int obstacle_a, const Shape& a, const Pose& X_WA, int body_b, std::size_t sb) {
     std::vector<ContactPoint> points;
-    collide(a, X_WA, scene.body(body_b)->shapes[sb].shape, X_WS(body_b, sb), points);
+    const Shape& b = scene.body(body_b)->shapes[sb].shape;
+    // The World's narrow phase: an obstacle's box face as a plane where it applies.
+    const bool face = body_a == 0 && a.type == Shape::Type::box && b.type != Shape::Type::sphere &&
+                      box_face_contacts(a, X_WA, b, X_WS(body_b, sb), points);
+    if (!face) collide(a, X_WA, b, X_WS(body_b, sb), points);
     for (const ContactPoint& c : points) {
       const ContactForce f = contact_force(law, c.depth, c.normal_W, point_velocity(body_b, c.point_W) - point_velocity(body_a, c.point_W));
       apply(body_b, c.point_W, f.force_on_B, c, f.normal_force);

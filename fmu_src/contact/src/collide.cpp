@@ -1,8 +1,10 @@
 #include "lwr/contact/collide.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
+#include "lwr/contact/bounds.hpp"
 #include "lwr/contact/distance.hpp"
 
 namespace lwr::contact {
@@ -50,6 +52,39 @@ void collide_with_plane(const Pose& X_WP, const Shape& b, const Pose& X_WB, std:
     }
     case Shape::Type::plane: throw std::invalid_argument("collide: a plane cannot touch a plane");
   }
+}
+
+bool box_face_contacts(const Shape& box, const Pose& X_WA, const Shape& b, const Pose& X_WB,
+                       std::vector<ContactPoint>& out, double margin) {
+  const Vec3& e = box.half_extents;
+  const Vec3 d_W = X_WB.p - X_WA.p;
+  // The face B is least deep through: the separating-axis test over the box's face normals.
+  int axis = 0;
+  double side = 1.0, best = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i)
+    for (double s : {1.0, -1.0}) {
+      const Vec3 n = s * X_WA.R.col(i);
+      const double gap = n.dot(d_W) - e[i] - half_width(b, X_WB, n);
+      if (gap > best) best = gap, axis = i, side = s;
+    }
+  // B must lie over the face's rectangle, clear of its edges, and not deeper in than half the
+  // box along the face's normal: then the box is the face's half-space wherever B touches it.
+  for (int j = 0; j < 3; ++j) {
+    if (j == axis) continue;
+    const Vec3 u = X_WA.R.col(j);
+    if (std::abs(u.dot(d_W)) + half_width(b, X_WB, u) > e[j]) return false;
+  }
+  if (best < -0.5 * e[axis]) return false;
+  if (best > margin) return true;  // apart: no points
+  Pose X_WP;
+  const Vec3 n = side * X_WA.R.col(axis);
+  const Vec3 x = X_WA.R.col((axis + 1) % 3);
+  X_WP.R.col(2) = n;
+  X_WP.R.col(0) = x;
+  X_WP.R.col(1) = n.cross(x);
+  X_WP.p = X_WA.p + e[axis] * n;
+  collide_with_plane(X_WP, b, X_WB, out, margin);
+  return true;
 }
 
 void collide(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out,

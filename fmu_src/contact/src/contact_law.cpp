@@ -16,10 +16,17 @@ std::string ContactLaw::check() const {
   return {};
 }
 
+double power_of_depth(double depth, double exponent) {
+  if (exponent == 1.0) return depth;
+  if (exponent == 1.5) return depth * std::sqrt(depth);
+  if (exponent == 2.0) return depth * depth;
+  return std::pow(depth, exponent);
+}
+
 ContactForce contact_force(const ContactLaw& law, double depth, const Vec3& normal, const Vec3& v_rel) {
   ContactForce out;
   if (!(depth > 0.0)) return out;
-  const double spring = law.stiffness * std::pow(depth, law.exponent);  // k d^n [N]
+  const double spring = law.stiffness * power_of_depth(depth, law.exponent);  // k d^n [N]
   const double depth_rate = -normal.dot(v_rel);                         // dd/dt [m/s]
   out.normal_force = std::max(0.0, spring * (1.0 + law.damping * depth_rate));
   out.elastic_energy = spring * depth / (law.exponent + 1.0);
@@ -27,9 +34,17 @@ ContactForce contact_force(const ContactLaw& law, double depth, const Vec3& norm
   const Vec3 v_t = v_rel + depth_rate * normal;  // v_rel minus its normal part
   const double speed = v_t.norm();
   Vec3 friction = Vec3::Zero();
-  if (speed > 0.0)
-    friction = -(law.friction_coefficient * out.normal_force * std::tanh(speed / law.friction_velocity) / speed) * v_t;
+  double saturation = 0.0;
+  if (speed > 0.0) {
+    saturation = std::tanh(speed / law.friction_velocity);
+    friction = -(law.friction_coefficient * out.normal_force * saturation / speed) * v_t;
+  }
   out.force_on_B = out.normal_force * normal + friction;
+  out.spring = spring;
+  out.depth_rate = depth_rate;
+  out.sliding_speed = speed;
+  out.friction_tanh = saturation;
+  out.sliding_velocity = v_t;
 
   // Power out of the bodies: -f.v_rel = f_n dd/dt - f_t.v_t = dE/dt + dissipation, dE/dt = k d^n dd/dt.
   out.dissipated_power = (out.normal_force - spring) * depth_rate - friction.dot(v_t);

@@ -51,12 +51,16 @@ SlotContact slot_contact(const ContactLaw& law, const ContactSlot& s, const Vec3
   const Vec3 v_body = X_WC.R * v_C + (X_WC.R * w_C).cross(c.point_W - X_WC.p);
   const Vec3 v_rel = v_body - s.other_velocity_W;
   c.force = contact_force(law, c.depth, n, v_rel);
-  if (c.force.normal_force > 0.0) {
-    const double spring = law.stiffness * std::pow(c.depth, law.exponent);
-    const double depth_rate = -n.dot(v_rel);
-    c.normal_stiffness = law.exponent * spring / c.depth * (1.0 + law.damping * depth_rate);
-    c.normal_damping = spring * law.damping;
-    c.friction_damping = law.friction_coefficient * c.force.normal_force / law.friction_velocity;
+  const ContactForce& f = c.force;
+  if (f.normal_force > 0.0) {
+    c.normal_stiffness = law.exponent * f.spring / c.depth * (1.0 + law.damping * f.depth_rate);
+    c.normal_damping = f.spring * law.damping;
+    const double mu_fn = law.friction_coefficient * f.normal_force;
+    const double ratio = f.sliding_speed / law.friction_velocity;
+    c.friction_damping_along = mu_fn * (1.0 - f.friction_tanh * f.friction_tanh) / law.friction_velocity;
+    // tanh(r) / r -> 1 as r -> 0, within a rounding below r = 1e-4
+    c.friction_damping_across = ratio > 1e-4 ? mu_fn * f.friction_tanh / f.sliding_speed : mu_fn / law.friction_velocity;
+    if (f.sliding_speed > 0.0) c.sliding_direction_W = f.sliding_velocity / f.sliding_speed;
   }
   return c;
 }

@@ -14,7 +14,8 @@ namespace {
 /// The most contact points collide() gives for a pair (see collide.hpp): a point per feature
 /// against a plane, one point for two convex shapes.
 std::size_t most_points(const Shape& a, const Shape& b) {
-  if (a.type != Shape::Type::plane) return 1;
+  // An obstacle's box face acts as a plane (box_face_contacts); bodies' boxes give one point.
+  if (a.type != Shape::Type::plane && !(a.type == Shape::Type::box && b.type != Shape::Type::sphere)) return 1;
   switch (b.type) {
     case Shape::Type::sphere: return 1;
     case Shape::Type::capsule: return 2;
@@ -191,7 +192,12 @@ void World::evaluate(const std::vector<BodyMotion>& motions, const ContactLaw& l
         }
         ++narrow_phase_count_;
         scratch_.clear();
-        collide(a.shape, X_WA, b.shape, X_WB, scratch_, margin_);
+        // An obstacle's box face acts as a plane for what lies over it (box_face_contacts: line
+        // and face contacts get a point per feature, where GJK/EPA gives one somewhere on
+        // them). Between two moving bodies the points stay GJK/EPA's single deepest one.
+        const bool face = g.body_a == 0 && a.shape.type == Shape::Type::box && b.shape.type != Shape::Type::sphere &&
+                          box_face_contacts(a.shape, X_WA, b.shape, X_WB, scratch_, margin_);
+        if (!face) collide(a.shape, X_WA, b.shape, X_WB, scratch_, margin_);
         if (scratch_.size() > pair.capacity) throw std::logic_error("World: more contact points than a pair can have");
         std::copy(scratch_.begin(), scratch_.end(), points_.begin() + static_cast<std::ptrdiff_t>(pair.first_point));
         pair.point_count = scratch_.size();

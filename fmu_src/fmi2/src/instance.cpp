@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <stdexcept>
 
@@ -413,25 +414,23 @@ void Instance::apply_start_values() {
 
 void Instance::refresh_outputs() {
   // In the Error state the model may be broken: return what is stored, for diagnosis.
-  if (phase_ == kError) return;
-  std::uint32_t needed = 0;
-  const Variable* const first = table_.variables().data();
-  for (const Variable* v : resolved_) needed |= group_bit_[static_cast<std::size_t>(v - first)];
-  needed &= stale_groups_;
+  if (phase_ == kError || current_ == nullptr) return;
+  const std::uint32_t needed = current_->groups & stale_groups_;
   if (needed == 0) return;
   model_->compute_output_groups(needed);
   stale_groups_ &= ~needed;
+}
+
+void Instance::check_finite_reals(const fmi2Real value[], std::size_t nvr) {
   // No Real leaves the FMU non-finite with fmi2OK: a state, inputs or parameters that the
   // model's arithmetic overflows on (finite, but absurd) are an error of this call. Inputs and
   // parameters themselves were checked when they were set or restored.
-  for (std::size_t i : computed_reals_) {
-    if ((group_bit_[i] & needed) == 0) continue;
-    const Variable& v = table_.variables()[i];
-    if (const double x = std::get<RealAccess>(v.access).get(); !std::isfinite(x)) {
-      stale_groups_ |= group_bit_[i];
-      throw std::runtime_error(quoted(v) + " (vr " + std::to_string(v.vr) + ") is " + format_real(x) +
-                               ": the model cannot compute it from these inputs, parameters and state");
-    }
+  for (std::size_t i = 0; i < nvr; ++i) {
+    if (std::isfinite(value[i])) continue;
+    const Variable& v = *resolved_[i];
+    stale_groups_ |= group_bit_[static_cast<std::size_t>(&v - table_.variables().data())];
+    throw std::runtime_error(quoted(v) + " (vr " + std::to_string(v.vr) + ") is " + format_real(value[i]) +
+                             ": the model cannot compute it from these inputs, parameters and state");
   }
 }
 
@@ -439,15 +438,15 @@ void Instance::index_variables() {
   const std::vector<Variable>& variables = table_.variables();
   real_min_.assign(variables.size(), std::nullopt);
   real_max_.assign(variables.size(), std::nullopt);
+  real_low_.assign(variables.size(), -std::numeric_limits<double>::infinity());
+  real_high_.assign(variables.size(), std::numeric_limits<double>::infinity());
   group_bit_.assign(variables.size(), 0);
-  computed_reals_.clear();
   for (std::size_t i = 0; i < variables.size(); ++i) {
     const Variable& v = variables[i];
     const bool stored = v.causality == Causality::input || v.causality == Causality::parameter ||
                         v.causality == Causality::independent;
     if (stored) continue;
     group_bit_[i] = 1u << v.group;
-    if (v.type == VariableType::real) computed_reals_.push_back(i);
   }
   fmi2ValueReference largest = 0;
   for (std::size_t i = 0; i < variables.size(); ++i) {
@@ -456,6 +455,8 @@ void Instance::index_variables() {
     if (v.type != VariableType::real) continue;
     real_min_[i] = effective_min(definition_.info, v);
     real_max_[i] = effective_max(definition_.info, v);
+    real_low_[i] = real_min_[i].value_or(-std::numeric_limits<double>::infinity());
+    real_high_[i] = real_max_[i].value_or(std::numeric_limits<double>::infinity());
   }
   // A table of at most 64 Ki entries (256 KiB), and not much larger than the variables'
   // own storage; the FMUs here number theirs from 1 to a few thousand.
@@ -477,7 +478,23 @@ const Variable* Instance::find_variable(fmi2ValueReference vr) const {
 }
 
 bool Instance::resolve(const fmi2ValueReference vr[], std::size_t nvr, VariableType type,
-                       const char* type_name) {
+                       const char* type_name, bool for_set) {
+  Resolution* const kind = &resolutions_[(static_cast<std::size_t>(type) % 4 * 2 + (for_set ? 1 : 0)) * kResolutionsPerKind];
+  Resolution* oldest = kind;
+  for (std::size_t k = 0; k < kResolutionsPerKind; ++k) {
+    Resolution& c = kind[k];
+    if (c.valid && c.vrs.size() == nvr && std::equal(vr, vr + nvr, c.vrs.begin())) {
+      c.last_use = ++resolution_clock_;
+      current_ = &c;
+      resolved_.assign(c.variables.begin(), c.variables.end());
+      return true;
+    }
+    if (c.last_use < oldest->last_use) oldest = &c;
+  }
+  Resolution& r = *oldest;
+  current_ = &r;
+  r.last_use = ++resolution_clock_;
+  r.valid = false;
   resolved_.clear();
   for (std::size_t i = 0; i < nvr; ++i) {
     const Variable* v = find_variable(vr[i]);
@@ -495,6 +512,17 @@ bool Instance::resolve(const fmi2ValueReference vr[], std::size_t nvr, VariableT
     }
     resolved_.push_back(v);
   }
+  r.vrs.assign(vr, vr + nvr);
+  r.variables.assign(resolved_.begin(), resolved_.end());
+  r.groups = 0;
+  r.has_parameter = false;
+  const Variable* const first = table_.variables().data();
+  for (const Variable* v : resolved_) {
+    r.groups |= group_bit_[static_cast<std::size_t>(v - first)];
+    r.has_parameter = r.has_parameter || v->causality == Causality::parameter;
+  }
+  r.settable_phase = ~0u;
+  r.valid = true;
   return true;
 }
 
@@ -626,7 +654,8 @@ fmi2Status Instance::get_real(const fmi2ValueReference vr[], std::size_t nvr, fm
   if (vr == nullptr || value == nullptr) return reject("vr or value is NULL with nvr > 0");
   if (!resolve(vr, nvr, VariableType::real, "Real")) return fmi2Error;
   refresh_outputs();
-  for (std::size_t i = 0; i < nvr; ++i) value[i] = std::get<RealAccess>(resolved_[i]->access).get();
+  for (std::size_t i = 0; i < nvr; ++i) value[i] = std::get<RealAccess>(resolved_[i]->access).read();
+  if (phase_ != kError) check_finite_reals(value, nvr);
   return fmi2OK;
 }
 
@@ -677,23 +706,30 @@ fmi2Status Instance::set_values(const fmi2ValueReference vr[], std::size_t nvr,
                                 Check&& check, Apply&& apply) {
   if (nvr == 0) return fmi2OK;
   if (vr == nullptr || value == nullptr) return reject("vr or value is NULL with nvr > 0");
-  if (!resolve(vr, nvr, type, type_name)) return fmi2Error;
+  if (!resolve(vr, nvr, type, type_name, true)) return fmi2Error;
+  Resolution& resolution = *current_;
 
-  // Every value is checked before any is applied: a refused call changes nothing.
-  bool tunes_parameter = false;
+  // Every value is checked before any is applied: a refused call changes nothing. Whether the
+  // variables may be set now depends on the phase only: once checked in this phase, not again.
+  if (resolution.settable_phase != phase_) {
+    for (std::size_t i = 0; i < nvr; ++i) {
+      const Variable& v = *resolved_[i];
+      if (auto why = why_not_settable(v)) {
+        return reject(quoted(v) + " (vr " + std::to_string(v.vr) + ", " +
+                      std::string(to_string(v.causality)) + ", " +
+                      std::string(to_string(v.variability)) + ") cannot be set in state " +
+                      phase_name(phase_) + ": " + *why);
+      }
+    }
+    resolution.settable_phase = phase_;
+  }
   for (std::size_t i = 0; i < nvr; ++i) {
     const Variable& v = *resolved_[i];
-    if (auto why = why_not_settable(v)) {
-      return reject(quoted(v) + " (vr " + std::to_string(v.vr) + ", " +
-                    std::string(to_string(v.causality)) + ", " +
-                    std::string(to_string(v.variability)) + ") cannot be set in state " +
-                    phase_name(phase_) + ": " + *why);
-    }
     if (auto why = check(v, value[i])) {
       return reject(quoted(v) + " (vr " + std::to_string(v.vr) + "): " + *why);
     }
-    tunes_parameter |= phase_ == kStepComplete && v.causality == Causality::parameter;
   }
+  const bool tunes_parameter = phase_ == kStepComplete && resolution.has_parameter;
 
   // A tunable parameter changed during the simulation is checked by the model, and the
   // whole call is undone if the model refuses the new values.
@@ -731,9 +767,9 @@ std::optional<std::string> outside_bounds(const ModelInfo& info, const Variable&
 }
 
 struct RealStorage {
-  double read(const Variable& v) const { return std::get<RealAccess>(v.access).get(); }
-  void write(const Variable& v, fmi2Real x) const { std::get<RealAccess>(v.access).set(x); }
-  void restore(const Variable& v, double x) const { std::get<RealAccess>(v.access).set(x); }
+  double read(const Variable& v) const { return std::get<RealAccess>(v.access).read(); }
+  void write(const Variable& v, fmi2Real x) const { std::get<RealAccess>(v.access).write(x); }
+  void restore(const Variable& v, double x) const { std::get<RealAccess>(v.access).write(x); }
 };
 struct IntegerStorage {
   std::int32_t read(const Variable& v) const { return std::get<IntegerAccess>(v.access).get(); }
@@ -795,8 +831,10 @@ std::optional<std::string> integer_refusal(const ModelInfo& info, const Variable
 fmi2Status Instance::set_real(const fmi2ValueReference vr[], std::size_t nvr,
                               const fmi2Real value[]) {
   const Variable* const first = table_.variables().data();
-  auto check = [this, first](const Variable& v, fmi2Real x) {
+  auto check = [this, first](const Variable& v, fmi2Real x) -> std::optional<std::string> {
     const std::size_t i = static_cast<std::size_t>(&v - first);
+    // The common case in two comparisons (a NaN fails both); the message only when refused.
+    if (x >= real_low_[i] && x <= real_high_[i] && std::isfinite(x)) return std::nullopt;
     return real_refusal(real_min_[i], real_max_[i], x);
   };
   return set_values(vr, nvr, value, VariableType::real, "Real", check, RealStorage{});

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <new>
@@ -163,9 +164,11 @@ class Instance {
   void apply_start_values();
   /// Computes the stale output groups that the variables of resolved_ need.
   void refresh_outputs();
+  /// Throws (naming the variable) when one of the Reals about to be returned is not finite.
+  void check_finite_reals(const fmi2Real value[], std::size_t nvr);
   /// Looks up every vr, checking it names a variable of a type the function handles.
   bool resolve(const fmi2ValueReference vr[], std::size_t nvr, VariableType type,
-               const char* type_name);
+               const char* type_name, bool for_set = false);
   std::optional<std::string> why_not_settable(const Variable& variable) const;
   template <class Value, class Check, class Apply>
   fmi2Status set_values(const fmi2ValueReference vr[], std::size_t nvr, const Value value[],
@@ -201,11 +204,11 @@ class Instance {
   /// Per variable (in table order): the group bit a read of it needs (0 for inputs and
   /// parameters, which are stored, not computed).
   std::vector<std::uint32_t> group_bit_;
-  std::vector<std::size_t> computed_reals_;  ///< the Real variables that are computed, in table order
 
   /// Per variable (in table order), fixed once the table is declared: the bounds fmi2SetReal
   /// checks (the variable's own or its declared type's), so that a set looks nothing up by name.
   std::vector<std::optional<double>> real_min_, real_max_;
+  std::vector<double> real_low_, real_high_;  ///< the same as numbers (-inf, inf where unset)
   /// Variable index by value reference, when the references are dense enough (else empty and
   /// the table's binary search is used).
   std::vector<std::uint32_t> index_of_vr_;
@@ -214,6 +217,25 @@ class Instance {
   const Variable* find_variable(fmi2ValueReference vr) const;
 
   std::vector<const Variable*> resolved_;    ///< scratch of the current get/set call
+  /// The last resolution of each kind of call (get or set of each type): importers pass the
+  /// same value references at every step, so a call whose references equal the last one's
+  /// looks nothing up, and a set whose variables were all settable in this phase checks that
+  /// no more.
+  struct Resolution {
+    bool valid = false;
+    std::vector<fmi2ValueReference> vrs;
+    std::vector<const Variable*> variables;
+    std::uint32_t groups = 0;         ///< the output groups the variables need
+    unsigned settable_phase = ~0u;    ///< set: the phase in which all were found settable
+    bool has_parameter = false;       ///< set: a parameter among them
+    std::uint64_t last_use = 0;
+  };
+  /// Per kind of call, a few: an importer reads its connected outputs and its recorded ones
+  /// with different arrays.
+  static constexpr std::size_t kResolutionsPerKind = 4;
+  std::array<Resolution, 8 * kResolutionsPerKind> resolutions_;
+  std::uint64_t resolution_clock_ = 0;
+  Resolution* current_ = nullptr;  ///< of the current call
   std::vector<std::string> string_values_;  ///< what the last fmi2GetString returned
   std::vector<std::unique_ptr<Snapshot>> snapshots_;
 };

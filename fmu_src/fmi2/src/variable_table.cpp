@@ -252,8 +252,10 @@ VariableBuilder VariableTable::add(Variable variable) {
 }
 
 VariableBuilder VariableTable::real(std::string name, ValueReference vr, double* value) {
-  return real(
+  VariableBuilder builder = real(
       std::move(name), vr, [value] { return *value; }, [value](double v) { *value = v; });
+  std::get<RealAccess>(variables_.back().access).storage = value;
+  return builder;
 }
 
 VariableBuilder VariableTable::real(std::string name, ValueReference vr,

@@ -30,6 +30,15 @@ struct ContactPoint {
 void collide(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out,
              double margin = 0.0);
 
+/// The contact points of shape b (a capsule, cylinder or box) with the box `box`, when b lies
+/// over one face of it, clear of its edges (its extent along the face's other two axes inside
+/// the face) and less than half the box deep: the face's half-space is then the box wherever b
+/// touches it, and the points are the plane's (a cylinder or box lying on the face touches at
+/// each feature, where GJK/EPA gives one point somewhere on the line or face of contact).
+/// Returns false, adding nothing, where that does not hold (GJK/EPA decides).
+bool box_face_contacts(const Shape& box, const Pose& X_WA, const Shape& b, const Pose& X_WB,
+                       std::vector<ContactPoint>& out, double margin = 0.0);
+
 /// The contact points of shape b with the half-space of a plane whose frame is X_WP.
 void collide_with_plane(const Pose& X_WP, const Shape& b, const Pose& X_WB, std::vector<ContactPoint>& out,
                         double margin = 0.0);

@@ -32,7 +32,17 @@ struct ContactForce {
   double normal_force = 0.0;       ///< f_n >= 0 [N]
   double elastic_energy = 0.0;     ///< E = k d^(n+1) / (n+1) [J]
   double dissipated_power = 0.0;   ///< >= 0 [W]
+  // What the force was made of, for the derivatives an implicit integrator needs.
+  double spring = 0.0;             ///< k d^n [N]
+  double depth_rate = 0.0;         ///< dd/dt = -n . v_rel [m/s]
+  double sliding_speed = 0.0;      ///< |v_t| [m/s]
+  double friction_tanh = 0.0;      ///< tanh(|v_t| / friction_velocity)
+  Vec3 sliding_velocity = Vec3::Zero();  ///< v_t [m/s]
 };
+
+/// d^n, exact and faster than std::pow for the exponents 1, 1.5 and 2 (the linear, the Hertz and
+/// a quadratic law).
+double power_of_depth(double depth, double exponent);
 
 /// The force at one contact point: depth d > 0 [m] along the unit normal n (from A to B), and
 /// v_rel [m/s], the velocity of B's material point there minus A's.

@@ -58,11 +58,15 @@ struct SlotContact {
   Vec3 point_W = Vec3::Zero();
   ContactForce force;         ///< on the body, at point_W
   /// d f_n / d depth [N/m] and d f_n / d (depth rate) [N.s/m] at this depth and rate, and the
-  /// friction's damping mu f_n / friction_velocity [N.s/m]: the contact's stiffness for an
+  /// friction's damping (minus its derivative with respect to the sliding velocity) [N.s/m]
+  /// along the sliding direction, mu f_n sech^2(s / v_s) / v_s, and across it in the tangent
+  /// plane, mu f_n tanh(s / v_s) / s (both mu f_n / v_s at rest): the contact's stiffness for an
   /// implicit integrator.
   double normal_stiffness = 0.0;
   double normal_damping = 0.0;
-  double friction_damping = 0.0;
+  double friction_damping_along = 0.0;
+  double friction_damping_across = 0.0;
+  Vec3 sliding_direction_W = Vec3::Zero();  ///< unit, or zero at rest
 };
 
 /// The contact of slot s at time dt [s] after the communication point, on a body whose CoM frame

@@ -42,6 +42,14 @@ using StartValue = std::variant<double, std::int32_t, bool, std::string>;
 struct RealAccess {
   std::function<double()> get;
   std::function<void(double)> set;
+  /// The storage itself, for a variable bound to a double (the usual case): the glue reads and
+  /// writes it directly instead of through get and set, which do the same.
+  double* storage = nullptr;
+  double read() const { return storage ? *storage : get(); }
+  void write(double x) const {
+    if (storage) *storage = x;
+    else set(x);
+  }
 };
 struct IntegerAccess {  ///< Integer and Enumeration variables
   std::function<std::int32_t()> get;
