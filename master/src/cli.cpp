@@ -92,7 +92,8 @@ const char* const usage_text =
     "                          the energy residual of the system's power bonds)\n"
     "  --output-interval T     rows at start + k T [s] (default: every communication point)\n"
     "  --output-variables P... record only the variables matching these names or globs\n"
-    "                          ('*', '?'); the list ends at the next option\n"
+    "                          ('*', '?'; default: the .ssd annotation's outputVariables,\n"
+    "                          else every output); the list ends at the next option\n"
     "  --energy-tolerance E    adaptive: energy residual per step and bond [J] (default 1e-4)\n"
     "  --relative-energy-tolerance R\n"
     "                          adaptive: of the energy through the bond in the step (default 0)\n"
@@ -379,7 +380,8 @@ int simulate(System& system, const RunOptions& o, const std::string& name, std::
   }
 
   const std::string output = o.output_file.empty() ? name + "_out.csv" : o.output_file;
-  CsvObserver observer(output, system.observed_variables(o.output_variables));
+  CsvObserver observer(output, system.observed_variables(o.output_variables.empty() ? annotation.output_variables
+                                                                                    : o.output_variables));
   const bool progress = ::isatty(STDERR_FILENO) == 1 && o.log.level < LogLevel::debug &&
                         !o.log.fmi_calls;
   ExecutionResult result;

@@ -108,6 +108,7 @@ std::unique_ptr<System> System::from_structure(const SystemStructure& structure,
   system->settings_.relative_energy_tolerance = structure.relative_energy_tolerance;
   system->settings_.min_step_size = structure.min_step_size;
   system->settings_.max_step_size = structure.max_step_size;
+  system->settings_.output_variables = structure.output_variables;
   for (const auto& bond : structure.bonds) system->add_bond(bond);
   return system;
 }

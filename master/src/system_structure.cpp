@@ -215,6 +215,10 @@ SystemStructure parse_system_structure(const std::string& xml_text,
       s.relative_energy_tolerance = read.real(settings, "relativeEnergyTolerance");
       s.min_step_size = read.real(settings, "minStepSize");
       s.max_step_size = read.real(settings, "maxStepSize");
+      if (const char* variables = settings->Attribute("outputVariables")) {
+        std::istringstream words(variables);
+        for (std::string w; words >> w;) s.output_variables.push_back(w);
+      }
       for (const XMLElement* b : children(a, "PowerBond")) {
         SsdPowerBond bond;
         bond.line = b->GetLineNum();

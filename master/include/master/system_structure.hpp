@@ -17,7 +17,7 @@
 //
 //   <lwr:CoSimulation algorithm="adaptive" stepSize="1e-3" outputInterval="1e-3"
 //                     energyTolerance="1e-4" relativeEnergyTolerance="0" minStepSize="1e-6"
-//                     maxStepSize="1e-3"/>
+//                     maxStepSize="1e-3" outputVariables="arm.q[*] contact.max_penetration"/>
 //   <lwr:PowerBond name="link[1]">
 //     <lwr:Port effort="contact.body[1].f[1]" flow="arm.link[1].v[1]"
 //               appliedEffort="arm.link[1].port_f[1]"/>
@@ -92,6 +92,8 @@ struct SystemStructure {
   std::optional<double> energy_tolerance;           ///< [J] per step and bond
   std::optional<double> relative_energy_tolerance;  ///< of the energy through the bond in the step
   std::optional<double> min_step_size, max_step_size;  ///< [s]
+  /// Patterns of the variables to record (--output-variables), from a space-separated list.
+  std::vector<std::string> output_variables;
   std::vector<SsdPowerBond> bonds;
 };
 
