@@ -4,6 +4,8 @@ find_package(libzip REQUIRED)
 add_executable(master_tests
   test_algorithm.cpp
   test_execution.cpp
+  test_execution_adaptive.cpp
+  test_power_bond.cpp
   test_observer.cpp
   test_input.cpp
   test_model_description.cpp
