@@ -282,7 +282,13 @@ ExecutionResult execute_adaptive(Algorithm& algorithm, const ExecutionSettings& 
         result.message = "interrupted at t=" + at_time(t) + " s";
         break;
       }
-      const double target = interval > 0.0 ? std::min(stop, t0 + static_cast<double>(next_row) * interval) : stop;
+      // The next output time, or the stop time; an output time within rounding of the stop time
+      // (3 x 0.3 is 0.8999999999999999) is the stop time, so that no step of 1e-16 s follows it.
+      double target = stop;
+      if (interval > 0.0) {
+        const double row_time = t0 + static_cast<double>(next_row) * interval;
+        if (row_time < stop - 1e-9 * interval) target = row_time;
+      }
       const double remaining = target - t;
       // The step ends on the target when it reaches it; what would leave less than a step is
       // split in two, so that no sliver follows.

@@ -162,6 +162,21 @@ TEST(AdaptiveExecution, RecordsAtTheOutputTimesAndStepsToEachOfThem) {
     EXPECT_NEAR(rows.x[j], o.exact_x(rows.times[j] - 0.25), 2e-3) << rows.times[j];
 }
 
+TEST(AdaptiveExecution, EndsOnTheStopTimeWhenTheLastOutputTimeRoundsBelowIt) {
+  // 3 x 0.3 is 0.8999999999999999: that row is the stop time's, not one more row 1e-16 s
+  // before it, after which the slaves would be asked for a step of 1e-16 s.
+  Oscillator o(m, k, 0.1, 0.0);
+  Rows rows(o);
+  ExecutionSettings s = adaptive(0.9, 1e-3);
+  s.output_interval = 0.3;
+  s.max_step_size.reset();
+  const ExecutionResult r = execute(o.algorithm(), s, rows, &o.bonds());
+  ASSERT_EQ(r.status, ExecutionStatus::completed) << r.message;
+  EXPECT_EQ(rows.times, (std::vector<double>{0.0, 0.3, 0.6, 0.9}));
+  EXPECT_GT(r.smallest_step, 1e-6);
+  for (const double h : o.mass.step_sizes) EXPECT_GT(h, 1e-6);
+}
+
 TEST(AdaptiveExecution, AnUnmeetableToleranceIsAcceptedAtTheMinimumStepWithOneWarning) {
   Oscillator o(m, k, 0.1, 1.0);
   Rows rows(o);
