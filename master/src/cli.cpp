@@ -378,6 +378,7 @@ int simulate(System& system, const RunOptions& o, const std::string& name, std::
     inputs.emplace(*table, system);
   }
 
+  check_settings(settings, slaves, bonds ? &*bonds : nullptr);  // before the result file is written
   const std::string output = o.output_file.empty() ? name + "_out.csv" : o.output_file;
   CsvObserver observer(output, system.observed_variables(o.output_variables));
   const bool progress = ::isatty(STDERR_FILENO) == 1 && o.log.level < LogLevel::debug &&

@@ -165,11 +165,16 @@ void ended_by(Algorithm& algorithm, std::size_t who, double step_start, Executio
   }
 }
 
-ExecutionResult execute_fixed(Algorithm& algorithm, const ExecutionSettings& settings, ExecutionHooks& hooks,
-                              PowerBonds* bonds) {
+/// Rows every `every` steps of the fixed grid (check_fixed has made sure T is a whole number).
+std::size_t steps_per_row(const ExecutionSettings& settings) {
+  return settings.output_interval ? static_cast<std::size_t>(std::round(*settings.output_interval / settings.step_size))
+                                  : 1;
+}
+
+void check_fixed(const std::vector<Slave*>& slaves, const ExecutionSettings& settings) {
   const TimeGrid grid(settings);
   if (!grid.uniform()) {
-    for (Slave* s : algorithm.slaves()) {
+    for (Slave* s : slaves) {
       if (!s->can_vary_step_size()) {
         throw Error("the step size " + at_time(settings.step_size) + " s does not divide the interval [" +
                     at_time(settings.start_time) + ", " + at_time(settings.stop_time) +
@@ -178,9 +183,8 @@ ExecutionResult execute_fixed(Algorithm& algorithm, const ExecutionSettings& set
       }
     }
   }
-  // Rows every `every` steps: the output interval must be a whole number of steps, so that the
-  // grid t0 + n h passes through every output time (and the results stay those of the plain grid).
-  std::size_t every = 1;
+  // The output interval must be a whole number of steps, so that the grid t0 + n h passes through
+  // every output time (and the results stay those of the plain grid).
   if (settings.output_interval) {
     const double ratio = *settings.output_interval / settings.step_size;
     const double whole = std::round(ratio);
@@ -188,8 +192,41 @@ ExecutionResult execute_fixed(Algorithm& algorithm, const ExecutionSettings& set
       throw Error("the output interval " + at_time(*settings.output_interval) + " s is not a whole number of steps of " +
                   at_time(settings.step_size) + " s; the fixed-step algorithms record at their communication points " +
                   "(the adaptive algorithm steps to any output time)");
-    every = static_cast<std::size_t>(whole);
   }
+}
+
+/// The adaptive algorithm's largest step [s]: as set, else the output interval, else the step size.
+double max_step_of(const ExecutionSettings& settings) {
+  return settings.max_step_size.value_or(settings.output_interval.value_or(settings.step_size));
+}
+
+void check_adaptive(const std::vector<Slave*>& slaves, const ExecutionSettings& settings, const PowerBonds* bonds) {
+  const double t0 = settings.start_time, stop = settings.stop_time;
+  if (!std::isfinite(t0) || !std::isfinite(stop) || stop < t0)
+    throw Error("start and stop time must be finite and the stop time not before the start time");
+  if (bonds == nullptr || bonds->size() == 0)
+    throw Error("the adaptive algorithm controls the energy residual of power bonds, and the system declares none "
+                "(see master/README.md, \"Power bonds\"); use gauss-seidel or jacobi with a step size instead");
+  if (settings.output_interval && !(*settings.output_interval > 0.0 && std::isfinite(*settings.output_interval)))
+    throw Error("the output interval must be a positive number of seconds");
+  const double max_step = max_step_of(settings);
+  const double min_step = settings.min_step_size;
+  if (!(min_step > 0.0) || !(max_step >= min_step) || !std::isfinite(max_step))
+    throw Error("the adaptive algorithm needs 0 < minimum step <= maximum step, not " + at_time(min_step) + " and " +
+                at_time(max_step) + " s");
+  if (!(settings.energy_tolerance > 0.0) || !(settings.relative_energy_tolerance >= 0.0) ||
+      !std::isfinite(settings.energy_tolerance) || !std::isfinite(settings.relative_energy_tolerance))
+    throw Error("the energy tolerance must be positive and the relative one >= 0");
+  for (Slave* s : slaves)
+    if (!s->can_vary_step_size())
+      throw Error("the adaptive algorithm varies the communication step, and instance \"" + s->instance_name() +
+                  "\" cannot vary its step size (canHandleVariableCommunicationStepSize=\"false\"); use gauss-seidel or jacobi");
+}
+
+ExecutionResult execute_fixed(Algorithm& algorithm, const ExecutionSettings& settings, ExecutionHooks& hooks,
+                              PowerBonds* bonds) {
+  const TimeGrid grid(settings);
+  const std::size_t every = steps_per_row(settings);
 
   initialize(algorithm, settings, hooks);
   ExecutionResult result;
@@ -235,26 +272,9 @@ ExecutionResult execute_fixed(Algorithm& algorithm, const ExecutionSettings& set
 ExecutionResult execute_adaptive(Algorithm& algorithm, const ExecutionSettings& settings, ExecutionHooks& hooks,
                                  PowerBonds* bonds) {
   const double t0 = settings.start_time, stop = settings.stop_time;
-  if (!std::isfinite(t0) || !std::isfinite(stop) || stop < t0)
-    throw Error("start and stop time must be finite and the stop time not before the start time");
-  if (bonds == nullptr || bonds->size() == 0)
-    throw Error("the adaptive algorithm controls the energy residual of power bonds, and the system declares none "
-                "(see master/README.md, \"Power bonds\"); use gauss-seidel or jacobi with a step size instead");
   const double interval = settings.output_interval.value_or(0.0);
-  if (settings.output_interval && !(interval > 0.0 && std::isfinite(interval)))
-    throw Error("the output interval must be a positive number of seconds");
-  const double max_step = settings.max_step_size.value_or(settings.output_interval.value_or(settings.step_size));
+  const double max_step = max_step_of(settings);
   const double min_step = settings.min_step_size;
-  if (!(min_step > 0.0) || !(max_step >= min_step) || !std::isfinite(max_step))
-    throw Error("the adaptive algorithm needs 0 < minimum step <= maximum step, not " + at_time(min_step) + " and " +
-                at_time(max_step) + " s");
-  if (!(settings.energy_tolerance > 0.0) || !(settings.relative_energy_tolerance >= 0.0) ||
-      !std::isfinite(settings.energy_tolerance) || !std::isfinite(settings.relative_energy_tolerance))
-    throw Error("the energy tolerance must be positive and the relative one >= 0");
-  for (Slave* s : algorithm.slaves())
-    if (!s->can_vary_step_size())
-      throw Error("the adaptive algorithm varies the communication step, and instance \"" + s->instance_name() +
-                  "\" cannot vary its step size (canHandleVariableCommunicationStepSize=\"false\"); use gauss-seidel or jacobi");
   std::string why_not;
   for (Slave* s : algorithm.slaves())
     if (!s->can_save_state()) {
@@ -375,8 +395,17 @@ ExecutionResult execute_adaptive(Algorithm& algorithm, const ExecutionSettings& 
 
 }  // namespace
 
+void check_settings(const ExecutionSettings& settings, const std::vector<Slave*>& slaves, const PowerBonds* bonds) {
+  if (settings.adaptive) {
+    check_adaptive(slaves, settings, bonds);
+  } else {
+    check_fixed(slaves, settings);
+  }
+}
+
 ExecutionResult execute(Algorithm& algorithm, const ExecutionSettings& settings, ExecutionHooks& hooks,
                         PowerBonds* bonds) {
+  check_settings(settings, algorithm.slaves(), bonds);
   return settings.adaptive ? execute_adaptive(algorithm, settings, hooks, bonds)
                            : execute_fixed(algorithm, settings, hooks, bonds);
 }

@@ -30,7 +30,7 @@ if(master_test_fmu)
   target_include_directories(master_partial_fmu PRIVATE ${PROJECT_SOURCE_DIR}/fmu_src/fmi2/include)
   set_target_properties(master_partial_fmu PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden)
 
-  add_executable(master_loader_tests test_loader.cpp test_cli.cpp)
+  add_executable(master_loader_tests test_loader.cpp test_cli.cpp test_cli_bonds.cpp)
   target_link_libraries(master_loader_tests PRIVATE lwr_master libzip::zip GTest::gtest_main)
   target_compile_definitions(master_loader_tests PRIVATE
     LWR_TEST_FMU="${master_test_fmu}"
@@ -44,6 +44,13 @@ if(master_test_fmu)
     target_compile_definitions(master_loader_tests PRIVATE LWR_ARM_FMU="${CMAKE_BINARY_DIR}/fmus/LwrArm.fmu")
     add_dependencies(master_loader_tests LwrArm_fmu)
   endif()
+  # The systems with power bonds (test_cli_bonds.cpp) and the fixed-step reference
+  # (test_gauss_seidel_reference.cpp) pair the MassSpringDamper with the ContactWorld.
+  if(TARGET ContactWorld_fmu)
+    target_compile_definitions(master_loader_tests PRIVATE LWR_CONTACT_FMU="${CMAKE_BINARY_DIR}/fmus/ContactWorld.fmu")
+    add_dependencies(master_loader_tests ContactWorld_fmu)
+  endif()
+  target_compile_definitions(master_loader_tests PRIVATE LWR_MASTER_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
   gtest_discover_tests(master_loader_tests)
 else()
   message(STATUS "tests/master: no MassSpringDamper_fmu target; the loader tests are not built")

@@ -111,6 +111,13 @@ class TimeGrid {
   bool uniform_;
 };
 
+/// Throws Error for settings a run cannot start with: a bad time grid; for the fixed-step
+/// algorithms a shorter last step that a slave cannot take, or an output interval that is not a
+/// whole number of steps; for the adaptive one no bonds, a slave that cannot vary its step, or
+/// bad step limits or tolerances. execute() checks them first; a caller may check them before it
+/// writes anything.
+void check_settings(const ExecutionSettings& settings, const std::vector<Slave*>& slaves, const PowerBonds* bonds);
+
 /// Sets up, initializes and steps the algorithm's slaves from start to stop time, then
 /// terminates them. Errors after the first recorded row do not throw: they end the run with
 /// status failed and a message, so that the caller can say how far the output goes.
