@@ -30,7 +30,7 @@ if(master_test_fmu)
   target_include_directories(master_partial_fmu PRIVATE ${PROJECT_SOURCE_DIR}/fmu_src/fmi2/include)
   set_target_properties(master_partial_fmu PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden)
 
-  add_executable(master_loader_tests test_loader.cpp test_cli.cpp test_cli_bonds.cpp)
+  add_executable(master_loader_tests test_loader.cpp test_cli.cpp test_cli_bonds.cpp test_gauss_seidel_reference.cpp)
   target_link_libraries(master_loader_tests PRIVATE lwr_master libzip::zip GTest::gtest_main)
   target_compile_definitions(master_loader_tests PRIVATE
     LWR_TEST_FMU="${master_test_fmu}"
