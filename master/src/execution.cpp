@@ -115,7 +115,11 @@ std::string step_summary(const ExecutionResult& r) {
     n += std::snprintf(text + n, sizeof text - n, ", largest energy residual %.2e J (%+.2e J in all)", r.largest_residual,
                        r.total_residual);
   if (r.tolerance_not_met > 0 && n > 0 && static_cast<std::size_t>(n) < sizeof text)
-    std::snprintf(text + n, sizeof text - n, "; %zu steps above the tolerance at the minimum step", r.tolerance_not_met);
+    n += std::snprintf(text + n, sizeof text - n, "; %zu steps above the tolerance at the minimum step",
+                       r.tolerance_not_met);
+  if (r.kept_above_tolerance > 0 && n > 0 && static_cast<std::size_t>(n) < sizeof text)
+    std::snprintf(text + n, sizeof text - n, "; %zu steps above the tolerance kept (a slave cannot save its state)",
+                  r.kept_above_tolerance);
   return text;
 }
 
@@ -355,9 +359,10 @@ ExecutionResult execute_adaptive(Algorithm& algorithm, const ExecutionSettings& 
                    at_time(residual.total) + " J rejected (error " + at_time(error) + ")");
         continue;
       }
-      if (error > 1.0) {
+      if (error > 1.0 && !at_minimum) ++result.kept_above_tolerance;  // no saved state to redo it from
+      if (error > 1.0 && at_minimum) {
         ++result.tolerance_not_met;
-        if (!warned && at_minimum) {
+        if (!warned) {
           log_line("lwr-cosim: warning: at t=" + at_time(t) + " s the energy residual " + at_time(residual.total) +
                    " J is above the tolerance at the minimum step " + at_time(min_step) +
                    " s; accepted (the summary counts such steps)");

@@ -221,7 +221,14 @@ TEST(AdaptiveExecution, StepsWithoutRejectionWhenASlaveCannotSaveItsState) {
   EXPECT_LT(o.mass.step_sizes[1], 0.05 / 2);
   EXPECT_EQ(o.mass.step_sizes.size(), r.steps) << "every step taken was kept";
   EXPECT_GT(r.largest_residual, s.energy_tolerance);
-  EXPECT_GE(r.tolerance_not_met, 1u);
+  EXPECT_GE(r.kept_above_tolerance, 1u);
+  EXPECT_EQ(r.tolerance_not_met, 0u) << "no step was at the minimum";
+  const std::string summary = step_summary(r);
+  EXPECT_NE(summary.find("; " + std::to_string(r.kept_above_tolerance) +
+                         " steps above the tolerance kept (a slave cannot save its state)"),
+            std::string::npos)
+      << summary;
+  EXPECT_EQ(summary.find("minimum step"), std::string::npos) << summary;
   EXPECT_EQ(rows.times.back(), 0.3);
 }
 

@@ -77,6 +77,9 @@ struct ExecutionResult {
   std::size_t rejected_for_residual = 0;
   /// adaptive: accepted steps whose residual was above the tolerance at the minimum step
   std::size_t tolerance_not_met = 0;
+  /// adaptive with a slave that cannot save its state: steps above the tolerance that were kept
+  /// because they could not be redone (the next step is shortened instead)
+  std::size_t kept_above_tolerance = 0;
   double smallest_step = 0.0;  ///< of the accepted steps [s]
   double largest_step = 0.0;
   /// with power bonds: the largest |dE| of an accepted step (all bonds summed) and the sum of dE
