@@ -57,7 +57,8 @@ void check_connections(const std::vector<Connection>& connections,
 
 std::vector<std::size_t> gauss_seidel_order(std::size_t slave_count,
                                             const std::vector<Connection>& connections,
-                                            const std::vector<Feedthrough>& feedthroughs) {
+                                            const std::vector<Feedthrough>& feedthroughs,
+                                            const std::vector<std::pair<std::size_t, std::size_t>>& first) {
   std::set<VariableId> feedthrough_inputs;
   for (const auto& f : feedthroughs) feedthrough_inputs.insert(f.input);
 
@@ -70,6 +71,10 @@ std::vector<std::size_t> gauss_seidel_order(std::size_t slave_count,
     if (a == b || a >= slave_count || b >= slave_count) continue;
     any[a][b] = 1;
     if (feedthrough_inputs.count(c.target)) strong[a][b] = 1;
+  }
+  std::vector<std::vector<int>> preferred(slave_count, std::vector<int>(slave_count, 0));
+  for (const auto& [a, b] : first) {
+    if (a != b && a < slave_count && b < slave_count) preferred[a][b] = 1;
   }
 
   // Kahn's algorithm, lowest index first. When the remaining slaves form a cycle, the first
@@ -88,6 +93,10 @@ std::vector<std::size_t> gauss_seidel_order(std::size_t slave_count,
     std::optional<std::size_t> next;
     for (std::size_t b = 0; b < slave_count && !next; ++b) {
       if (!placed[b] && in_degree(any, b) == 0) next = b;
+    }
+    // A preferred pair decides only between slaves that no feedthrough orders.
+    for (std::size_t b = 0; b < slave_count && !next; ++b) {
+      if (!placed[b] && in_degree(strong, b) == 0 && in_degree(preferred, b) == 0) next = b;
     }
     for (std::size_t b = 0; b < slave_count && !next; ++b) {
       if (!placed[b] && in_degree(strong, b) == 0) next = b;

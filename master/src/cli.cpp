@@ -352,16 +352,31 @@ int simulate(System& system, const RunOptions& o, const std::string& name, std::
       algorithm_name == "jacobi" ? AlgorithmKind::jacobi : AlgorithmKind::gauss_seidel;
   const auto slaves = system.slaves();
   const auto feedthroughs = system.feedthroughs();
-  auto order = gauss_seidel_order(slaves.size(), system.connections(), feedthroughs);
   std::vector<PowerBondIds> bond_ids;
+  std::vector<std::pair<std::size_t, std::size_t>> flow_first;
   for (const System::Bond& b : system.bonds()) {
     PowerBondIds ids{b.name, {}};
-    for (const System::BondPort& p : b.ports) ids.ports.push_back({p.effort, p.flow, p.applied_effort, p.power_factor});
+    for (const System::BondPort& p : b.ports) {
+      ids.ports.push_back({p.effort, p.flow, p.applied_effort, p.power_factor});
+      flow_first.emplace_back(p.flow.slave, p.effort.slave);
+    }
     bond_ids.push_back(std::move(ids));
   }
+  // The adaptive algorithm steps each bond's flow side first where nothing else decides, as its
+  // residual needs; the fixed-step algorithms keep the order they always had, and measure the
+  // bonds only where that order allows.
+  auto order = gauss_seidel_order(slaves.size(), system.connections(), feedthroughs,
+                                  settings.adaptive ? flow_first : std::vector<std::pair<std::size_t, std::size_t>>{});
   Algorithm algorithm(slaves, system.connections(), kind, order, PowerBonds::monitored(bond_ids));
   std::optional<PowerBonds> bonds;
-  if (!bond_ids.empty()) bonds.emplace(algorithm, bond_ids);
+  if (!bond_ids.empty()) {
+    try {
+      bonds.emplace(algorithm, bond_ids);
+    } catch (const Error& e) {
+      if (settings.adaptive) throw;
+      log_line(std::string("lwr-cosim: warning: the power bonds are not measured: ") + e.what());
+    }
+  }
   if (o.log.level >= LogLevel::debug) {
     std::string text = "lwr-cosim: " + algorithm_name + ", step order:";
     for (std::size_t k : order) text += " " + slaves[k]->instance_name();

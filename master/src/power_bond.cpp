@@ -1,10 +1,28 @@
 #include "master/power_bond.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "master/error.hpp"
 
 namespace lwr::master {
 
 PowerBonds::PowerBonds(const Algorithm& algorithm, const std::vector<PowerBondIds>& bonds) : algorithm_(algorithm) {
+  if (!bonds.empty() && algorithm.kind() == AlgorithmKind::jacobi)
+    throw Error("the energy residual of a power bond needs Gauss-Seidel: Jacobi steps every slave on the values of "
+                "the start of the step, so the effort read at its end was computed from the flow of its start");
+  const std::vector<std::size_t>& order = algorithm.order();
+  auto position = [&](std::size_t slave) {
+    return static_cast<std::size_t>(std::find(order.begin(), order.end(), slave) - order.begin());
+  };
+  for (const PowerBondIds& b : bonds)
+    for (const BondPortIds& p : b.ports)
+      if (position(p.effort.slave) < position(p.flow.slave))
+        throw Error("power bond \"" + b.name + "\": the effort's instance \"" +
+                    algorithm.slaves()[p.effort.slave]->instance_name() + "\" steps before the flow's instance \"" +
+                    algorithm.slaves()[p.flow.slave]->instance_name() +
+                    "\" (a direct feedthrough orders them so), so the effort read at the end of a step was computed "
+                    "from the flow of its start; the energy residual needs the flow's side to step first");
   for (const PowerBondIds& b : bonds) {
     names_.push_back(b.name);
     std::vector<Port> ports;

@@ -43,12 +43,10 @@ class Oscillator {
       return StepResult::accepted;
     };
     spring.on_input = [this](MockSlave& self) { self.reals[spring_F] = -k_ * self.reals[spring_x]; };
-    const VariableId x{0, ValueType::real, mass_x}, F{1, ValueType::real, spring_F};
-    const VariableId sx{1, ValueType::real, spring_x}, mF{0, ValueType::real, mass_F};
-    bond_ids_ = {{"spring", {{F, {0, ValueType::real, mass_v}, std::nullopt, 1.0}}}};
-    algorithm_ = std::make_unique<Algorithm>(std::vector<Slave*>{&mass, &spring},
-                                             std::vector<Connection>{{x, sx}, {F, mF}}, AlgorithmKind::gauss_seidel,
-                                             std::vector<std::size_t>{0, 1}, PowerBonds::monitored(bond_ids_));
+    bond_ids_ = {{"spring", {{{1, ValueType::real, spring_F}, {0, ValueType::real, mass_v}, std::nullopt, 1.0}}}};
+    algorithm_ = std::make_unique<Algorithm>(std::vector<Slave*>{&mass, &spring}, connections(),
+                                             AlgorithmKind::gauss_seidel, std::vector<std::size_t>{0, 1},
+                                             PowerBonds::monitored(bond_ids_));
     bonds_ = std::make_unique<PowerBonds>(*algorithm_, bond_ids_);
   }
   Oscillator(const Oscillator&) = delete;  // the slaves' functions point at this one
@@ -56,6 +54,12 @@ class Oscillator {
 
   /// Gauss-Seidel, the mass first; it reads mass.v for the bond.
   Algorithm& algorithm() { return *algorithm_; }
+  /// The connections and the bond, for an algorithm of another kind or order.
+  std::vector<Connection> connections() const {
+    return {{{0, ValueType::real, mass_x}, {1, ValueType::real, spring_x}},
+            {{1, ValueType::real, spring_F}, {0, ValueType::real, mass_F}}};
+  }
+  const std::vector<PowerBondIds>& bond_ids() const { return bond_ids_; }
   PowerBonds& bonds() { return *bonds_; }
 
   double x() { return mass.reals[mass_x]; }

@@ -41,6 +41,16 @@ TEST(GaussSeidelOrder, PutsTheSourceOfAFeedthroughInputFirstInAFeedbackLoop) {
   EXPECT_EQ(gauss_seidel_order(2, connections, other), (std::vector<std::size_t>{0, 1}));
 }
 
+TEST(GaussSeidelOrder, PutsAPreferredSlaveFirstWhereNothingElseDecides) {
+  // A loop without feedthroughs steps in index order, unless a pair (the adaptive algorithm's
+  // power bonds: flow side first) says otherwise; a feedthrough still decides over the pair.
+  const std::vector<Connection> connections = {{real(1, y), real(0, u)}, {real(0, y), real(1, u)}};
+  EXPECT_EQ(gauss_seidel_order(2, connections, {}), (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(gauss_seidel_order(2, connections, {}, {{1, 0}}), (std::vector<std::size_t>{1, 0}));
+  EXPECT_EQ(gauss_seidel_order(2, connections, {{real(1, u), real(1, y)}}, {{1, 0}}), (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(gauss_seidel_order(2, connections, {{real(0, u), real(0, y)}}, {{0, 1}}), (std::vector<std::size_t>{1, 0}));
+}
+
 TEST(CheckConnections, RefusesARealAlgebraicLoopNamingItsVariables) {
   const std::vector<Connection> connections = {{real(0, y), real(1, u)}, {real(1, y), real(0, u)}};
   const std::vector<Feedthrough> both = {{real(0, u), real(0, y)}, {real(1, u), real(1, y)}};

@@ -2,7 +2,7 @@
 // added: lwr-cosim (today's) against result files written by lwr-cosim built from commit 6886b64,
 // on today's FMUs (fixtures/README.md says how they were made). The comparison is of the text
 // of every field, so one bit of difference in any value fails. The cradle declares power bonds,
-// which today's master measures (and reports) while stepping exactly as before.
+// which today's master measures with Gauss-Seidel (and reports) while stepping exactly as before.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -88,9 +88,14 @@ TEST_F(GaussSeidelReference, TheCradleStepsAsBeforeWithGaussSeidelAndJacobi) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string reference = (algorithm == "jacobi" ? "jacobi" : "gauss_seidel") + std::string("_cradle_6886b64.csv");
     expect_same_columns(read_table(fixtures / reference), result("out.csv"), algorithm);
-    // The bonds were measured: a summary line with the residual.
-    EXPECT_NE(r.err.find("lwr-cosim: 300 steps (0 rejected), smallest 0.001 s, largest 0.001 s, largest energy residual"),
-              std::string::npos)
+    // Gauss-Seidel measured the bonds (a summary line with the residual); Jacobi cannot, and says so.
+    const bool summary =
+        r.err.find("lwr-cosim: 300 steps (0 rejected), smallest 0.001 s, largest 0.001 s, largest energy residual") !=
+        std::string::npos;
+    EXPECT_EQ(summary, algorithm == "gauss-seidel") << r.err;
+    EXPECT_EQ(r.err.find("warning: the power bonds are not measured: the energy residual of a power bond needs "
+                         "Gauss-Seidel") != std::string::npos,
+              algorithm == "jacobi")
         << r.err;
   }
 }

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "master/error.hpp"
 #include "master/execution.hpp"
 #include "oscillator.hpp"
 
@@ -72,6 +73,40 @@ TEST(PowerBonds, TheResidualSummedOverAFixedIntervalIsFirstOrder) {
     }
     previous = sum;
     previous_gap = gap;
+  }
+}
+
+// The residual compares the effort the flow side held with the effort side's at the end of the
+// step, computed from the flow at the end: Gauss-Seidel with the flow side first. Stepped the
+// other way round, or with Jacobi, the effort read at the end comes from the flow of the start,
+// and the same formula gives the step before's mismatch (here 1.42e-3 J against 1.46e-3 J created
+// by the reversed order, and 1.43e-3 J against 4.36e-3 J by Jacobi): refused.
+TEST(PowerBonds, AreMeasuredOnlyWhenTheFlowSideStepsBeforeTheEffortSide) {
+  struct Case {
+    AlgorithmKind kind;
+    std::vector<std::size_t> order;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {AlgorithmKind::gauss_seidel, {1, 0},
+       "power bond \"spring\": the effort's instance \"spring\" steps before the flow's instance \"mass\""},
+      {AlgorithmKind::jacobi, {0, 1}, "Jacobi steps every slave on the values of the start of the step"},
+  };
+  for (const Case& c : cases) {
+    Oscillator o(m, k, 0.1, 1.0);
+    Algorithm algorithm({&o.mass, &o.spring}, o.connections(), c.kind, c.order, PowerBonds::monitored(o.bond_ids()));
+    try {
+      PowerBonds bonds(algorithm, o.bond_ids());
+      ExecutionSettings s;
+      s.stop_time = 0.1;
+      s.step_size = 1e-3;
+      ExecutionHooks hooks;
+      const ExecutionResult r = execute(algorithm, s, hooks, &bonds);
+      ADD_FAILURE() << "measured: " << r.total_residual << " J, while the energy rose by "
+                    << o.energy() - o.initial_energy() << " J";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
   }
 }
 

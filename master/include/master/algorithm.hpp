@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "master/slave.hpp"
@@ -57,10 +58,13 @@ using VariableNamer = std::function<std::string(const VariableId&)>;
 void check_connections(const std::vector<Connection>& connections,
                        const std::vector<Feedthrough>& feedthroughs, const VariableNamer& name_of);
 
-/// The order in which Gauss-Seidel steps the slaves 0..slave_count-1 (see above).
+/// The order in which Gauss-Seidel steps the slaves 0..slave_count-1 (see above). Each pair
+/// (a, b) of `first` puts slave a before slave b where the connections and feedthroughs leave the
+/// choice open (the adaptive algorithm: a power bond's flow side before its effort side).
 std::vector<std::size_t> gauss_seidel_order(std::size_t slave_count,
                                             const std::vector<Connection>& connections,
-                                            const std::vector<Feedthrough>& feedthroughs);
+                                            const std::vector<Feedthrough>& feedthroughs,
+                                            const std::vector<std::pair<std::size_t, std::size_t>>& first = {});
 
 /// Where the algorithm keeps the latest value of a Real output it reads.
 struct ValueHandle {

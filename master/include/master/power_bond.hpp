@@ -16,6 +16,12 @@
 //
 // positive when the coupling created energy. For a held effort it is h/2 (e_B(t0) - e_B(t1)) f:
 // second order in h, as the local coupling error of a zero-order hold is.
+//
+// This needs e_B(t1) to be B's effort for the flow at t1: Gauss-Seidel with A (the flow's side)
+// stepping before B, as it does when B's effort depends directly on the flow (the ContactWorld).
+// Stepped the other way round, or with Jacobi, the effort read at the end of a step was computed
+// from the flow of its start, and the formula would measure the step before (a third of the
+// energy Jacobi creates in the Newton's cradle); the constructor refuses those orders.
 #include <string>
 #include <vector>
 
@@ -44,6 +50,7 @@ struct StepResidual {
 
 class PowerBonds {
  public:
+  /// Throws Error when the algorithm is Jacobi or steps a bond's effort side before its flow side.
   PowerBonds(const Algorithm& algorithm, const std::vector<PowerBondIds>& bonds);
 
   /// Every output the bonds read after a step (for Algorithm's `monitored`).
