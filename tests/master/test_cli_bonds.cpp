@@ -279,6 +279,30 @@ TEST_F(BondCliTest, AnAdaptiveRunRecordsAtTheOutputIntervalAndSummarisesItsSteps
   EXPECT_GT(csv.column("spring_block.v").back(), 0.9);
 }
 
+TEST_F(BondCliTest, TheResidualOfAFixedStepRunIsTheEnergyTheCouplingCreated) {
+  // Gauss-Seidel at 1 ms through the collision: the blocks and the contact spring end with more
+  // energy than the 0.5 J they started with, and the residuals add up to it (measured: +0.0623 J
+  // reported, +0.0632 J gained).
+  const std::string settings = R"(<lwr:CoSimulation stepSize="1e-3" algorithm="gauss-seidel"/>)";
+  const auto r = run("cradle", cradle_ssd(fmus(), cradle_bonds, settings));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::regex summary(R"(largest energy residual [0-9.e+-]+ J \(([+-][0-9.e+-]+) J in all\))");
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(r.err, match, summary)) << r.err;
+  const double residual = std::stod(match[1]);
+  const Csv csv = read_csv(out());
+  auto energy = [&](std::size_t row) {  // I = 1 kg, C = 1 m/N
+    const double vs = csv.column("spring_block.v")[row], xs = csv.column("spring_block.x")[row];
+    const double vf = csv.column("free_block.v")[row];
+    return 0.5 * vs * vs + 0.5 * xs * xs + 0.5 * vf * vf + csv.column("contact.elastic_energy")[row];
+  };
+  ASSERT_EQ(csv.rows.size(), 301u);
+  EXPECT_DOUBLE_EQ(energy(0), 0.5);
+  const double gained = energy(300) - energy(0);
+  EXPECT_GT(gained, 0.05);
+  EXPECT_NEAR(residual / gained, 1.0, 0.03) << "residuals " << residual << " J, gained " << gained << " J";
+}
+
 TEST_F(BondCliTest, AToleranceThatCannotBeMetAboveTheMinimumStepIsAWarningAndEveryRowIsKept) {
   const auto r = run("cradle", cradle_ssd(fmus(), cradle_bonds, adaptive_settings),
                      {"--energy-tolerance", "1e-15", "--min-step-size", "1e-3"});
