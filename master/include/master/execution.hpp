@@ -77,6 +77,9 @@ struct ExecutionResult {
   std::size_t rejected_for_residual = 0;
   /// adaptive: accepted steps whose residual was above the tolerance at the minimum step
   std::size_t tolerance_not_met = 0;
+  /// adaptive with a slave that cannot save its state: steps above the tolerance that were kept
+  /// because they could not be redone (the next step is shortened instead)
+  std::size_t kept_above_tolerance = 0;
   double smallest_step = 0.0;  ///< of the accepted steps [s]
   double largest_step = 0.0;
   /// with power bonds: the largest |dE| of an accepted step (all bonds summed) and the sum of dE
@@ -110,6 +113,13 @@ class TimeGrid {
   std::size_t steps_;
   bool uniform_;
 };
+
+/// Throws Error for settings a run cannot start with: a bad time grid; for the fixed-step
+/// algorithms a shorter last step that a slave cannot take, or an output interval that is not a
+/// whole number of steps; for the adaptive one no bonds, a slave that cannot vary its step, or
+/// bad step limits or tolerances. execute() checks them first; a caller may check them before it
+/// writes anything.
+void check_settings(const ExecutionSettings& settings, const std::vector<Slave*>& slaves, const PowerBonds* bonds);
 
 /// Sets up, initializes and steps the algorithm's slaves from start to stop time, then
 /// terminates them. Errors after the first recorded row do not throw: they end the run with
