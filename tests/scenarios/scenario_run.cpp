@@ -54,7 +54,7 @@ Result Result::read(const std::string& csv_file) {
   return r;
 }
 
-Result run_scenario(const std::string& name, const std::string& extra_arguments) {
+Result run_scenario(const std::string& name, const std::string& extra_arguments, const std::string& tag) {
   const std::filesystem::path dir = LWR_SCENARIO_DIR;
   const std::filesystem::path ssd = dir / (name + ".ssd");
   std::filesystem::path input = dir / (name + ".csv");
@@ -62,13 +62,15 @@ Result run_scenario(const std::string& name, const std::string& extra_arguments)
     input = dir / (name.substr(0, name.rfind('_')) + ".csv");
   const std::filesystem::path out_dir = std::filesystem::path(LWR_SCENARIO_OUTPUT_DIR);
   std::filesystem::create_directories(out_dir);
-  const std::filesystem::path out = out_dir / (name + ".csv");
+  const std::filesystem::path out = out_dir / (name + (tag.empty() ? "" : "_" + tag) + ".csv");
   std::string command = std::string("'") + LWR_COSIM_EXE + "' run '" + ssd.string() + "' --output-file '" + out.string() + "'";
   if (std::filesystem::exists(input)) command += " --input-file '" + input.string() + "'";
   command += " " + extra_arguments;
   const auto run = lwr::fmu::testing::run_command(command);
   if (run.exit_code != 0) throw std::runtime_error(command + "\nexit code " + std::to_string(run.exit_code) + "\n" + run.output);
-  return Result::read(out.string());
+  Result result = Result::read(out.string());
+  result.master_output = run.output;
+  return result;
 }
 
 }  // namespace lwr::scenarios

@@ -20,6 +20,9 @@ class Result {
 
   static Result read(const std::string& csv_file);
 
+  /// What lwr-cosim printed (stdout and stderr), with the adaptive algorithm's summary line.
+  std::string master_output;
+
  private:
   std::map<std::string, std::vector<double>> columns_;
   std::size_t rows_ = 0;
@@ -27,7 +30,8 @@ class Result {
 
 /// Runs `lwr-cosim run <scenarios>/<name>.ssd [extra arguments]` with the input file
 /// <name>.csv, or the one of the scenario it is a variant of (arm_motion1_rk4 -> arm_motion1.csv),
-/// into a fresh result file. Throws std::runtime_error with the master's output if it fails.
-Result run_scenario(const std::string& name, const std::string& extra_arguments = "");
+/// into a fresh result file, <name>.csv or, with a tag, <name>_<tag>.csv (two tests of one
+/// scenario may run at once). Throws std::runtime_error with the master's output if it fails.
+Result run_scenario(const std::string& name, const std::string& extra_arguments = "", const std::string& tag = "");
 
 }  // namespace lwr::scenarios

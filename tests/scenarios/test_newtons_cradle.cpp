@@ -1,19 +1,32 @@
 // Scenario newtons_cradle (report 5.2.3): two 1 kg blocks, one on an undamped spring, the
 // other free, colliding through the ContactWorld's elastic contact.
 //
-// Tolerances. The contact world's force is held over a communication step while the blocks
-// move, the explicit coupling of every co-simulation without iteration. For the relative
-// motion during a collision (reduced mass 1/2 kg, contact spring k, w = sqrt(2 k / 1 kg))
-// a step with the force of its start multiplies the energy of that motion by 1 + (w h)^2 / 2
+// The exact outcome. The free block arrives at 1 m/s; the first collision stops it and sends
+// the spring block off at 1 m/s; half a spring period later the spring block is back, stops,
+// and the free block leaves at -1 m/s. The spring does work during the 22 ms contacts, so the
+// exact solution of the continuous system (piecewise linear, integrated to a relative 1e-13)
+// differs from this ideal exchange, but only by 1e-9 m/s in the free block's final velocity and
+// 4e-5 m/s in the spring block's final swing: the ideal exchange is the reference for the 1 % bar.
+//
+// The held force. Each block holds the contact world's force over a communication step while
+// both move, the explicit coupling of every co-simulation without iteration. For the relative
+// motion during a collision (reduced mass 1/2 kg, contact spring k, w = sqrt(2 k / 1 kg)) a
+// step with the force of its start multiplies the energy of that motion by 1 + (w h)^2 / 2
 // (the determinant of the step's matrix), so a collision of duration pi / w gains
 //   dE = E_rel (exp(pi w h / 2) - 1),   E_rel = (1/2) (1/2 kg) v_rel^2,
-// about 1.1 % of the total at k = 1e4 N/m, h = 1e-4 s. The test checks the gain against this
-// prediction (within 10 %), so both an unexplained loss and an unexplained gain fail.
-// Momentum: the contact forces on the two blocks are equal and opposite at every step, so
-// the total momentum changes only by the spring's impulse, which the test integrates.
+// about 1.1 % of the total at k = 1e4 N/m, h = 1e-4 s. The fixed-step test checks the gain
+// against this prediction (within 10 %), so both an unexplained loss and an unexplained gain
+// fail. The same error, (k v_rel^2 / 2) h^2 per step, is what the contact bond's energy
+// residual measures; the scenario as shipped lets the adaptive master keep it below its
+// tolerance (2e-7 J per step), and its test checks the bar of issue 13: at most 0.1 % energy
+// gain per collision, final velocities within 1 % of the exchange.
+//
+// Momentum: the contact forces on the two blocks are equal and opposite at every step, so the
+// total momentum changes only by the spring's impulse, which the tests integrate.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
 
 #include "scenario_run.hpp"
 
@@ -24,45 +37,83 @@ struct Collision {
   std::size_t before, after;  ///< the last row without contact before, the first after
 };
 
-TEST(NewtonsCradle, ExchangesMomentumAndKeepsEnergyTwice) {
-  const Result r = run_scenario("newtons_cradle");
-  const auto& t = r["time"];
+/// The cradle's energy per row [J]: both blocks' kinetic energy, the spring's (C = 1 m/N) and
+/// the contact's elastic energy.
+std::vector<double> total_energy(const Result& r) {
   const auto& xs = r["spring_block.x"];
   const auto& vs = r["spring_block.v"];
   const auto& vf = r["free_block.v"];
-  const auto& contacts = r["contact.contacts"];
-  const auto energy = [&](std::size_t i) {
-    return 0.5 * vs[i] * vs[i] + 0.5 * vf[i] * vf[i] + 0.5 * xs[i] * xs[i] + r["contact.elastic_energy"][i];
-  };
+  const auto& elastic = r["contact.elastic_energy"];
+  std::vector<double> e(r.rows());
+  for (std::size_t i = 0; i < r.rows(); ++i)
+    e[i] = 0.5 * vs[i] * vs[i] + 0.5 * vf[i] * vf[i] + 0.5 * xs[i] * xs[i] + elastic[i];
+  return e;
+}
 
+std::vector<Collision> collisions_of(const Result& r) {
+  const auto& contacts = r["contact.contacts"];
   std::vector<Collision> collisions;
   for (std::size_t i = 1; i < r.rows(); ++i) {
     if (contacts[i] > 0 && contacts[i - 1] == 0) collisions.push_back({i - 1, i});
     if (contacts[i] == 0 && contacts[i - 1] > 0) collisions.back().after = i;
   }
-  ASSERT_EQ(collisions.size(), 2u) << "expected exactly two collisions";
-  // The free block covers the 0.2 m gap at 1 m/s; the spring block returns after pi s.
-  EXPECT_NEAR(t[collisions[0].before], 0.2, 2e-4);
+  return collisions;
+}
+
+/// Total momentum after minus before the collision, against the spring's impulse
+/// -integral x / C dt (C = 1 m/N, trapezoidal over the rows).
+void expect_momentum_exchanged(const Result& r, const Collision& c, double tolerance) {
+  const auto& t = r["time"];
+  const auto& xs = r["spring_block.x"];
+  const auto& vs = r["spring_block.v"];
+  const auto& vf = r["free_block.v"];
+  double spring_impulse = 0.0;
+  for (std::size_t i = c.before; i < c.after; ++i) spring_impulse -= 0.5 * (xs[i] + xs[i + 1]) * (t[i + 1] - t[i]);
+  const double dp = (vs[c.after] + vf[c.after]) - (vs[c.before] + vf[c.before]);
+  EXPECT_NEAR(dp, spring_impulse, tolerance);
+}
+
+/// The outcome both runs share: two collisions at the times of the exchange, energy kept
+/// exactly between them (the MassSpringDamper steps are exact with no force).
+std::vector<Collision> expect_two_collisions(const Result& r, const std::vector<double>& energy) {
+  const auto& t = r["time"];
+  const std::vector<Collision> collisions = collisions_of(r);
+  EXPECT_EQ(collisions.size(), 2u) << "expected exactly two collisions";
+  if (collisions.size() != 2) return {};
+  // The free block covers the 0.2 m gap at 1 m/s (the contact begins between two rows, up to
+  // the rounding of the positions); the spring block returns after pi s.
+  EXPECT_LE(t[collisions[0].before], 0.2 + 1e-9);
+  EXPECT_GE(t[collisions[0].before + 1], 0.2 - 1e-9);
   EXPECT_NEAR(t[collisions[1].before], 0.2 + M_PI, 0.03);
+  for (std::size_t i = collisions[0].after; i < collisions[1].before; ++i)
+    EXPECT_NEAR(energy[i], energy[collisions[0].after], 1e-9) << "t = " << t[i];
+  return collisions;
+}
+
+TEST(NewtonsCradle, FixedStepGainsWhatTheHeldForcePredicts) {
+  // Today's fixed-step Gauss-Seidel at 1e-4 s, a row at every communication point.
+  const Result r = run_scenario("newtons_cradle", "--algorithm gauss-seidel --step-size 1e-4 --output-interval 1e-4",
+                                "fixed_step");
+  const auto& t = r["time"];
+  const auto& xs = r["spring_block.x"];
+  const auto& vs = r["spring_block.v"];
+  const auto& vf = r["free_block.v"];
+  const std::vector<double> energy = total_energy(r);
+  const std::vector<Collision> collisions = expect_two_collisions(r, energy);
+  ASSERT_EQ(collisions.size(), 2u);
 
   const double h = t[1] - t[0];
+  ASSERT_NEAR(h, 1e-4, 1e-12);
   const double w = std::sqrt(2.0 * 1e4 / 1.0);
   for (const Collision& c : collisions) {
     SCOPED_TRACE("collision at t = " + std::to_string(t[c.before]));
-    // Momentum: p_after - p_before = -integral of the spring force x / C (C = 1 m/N).
-    double spring_impulse = 0.0;
-    for (std::size_t i = c.before; i < c.after; ++i) spring_impulse -= 0.5 * (xs[i] + xs[i + 1]) * h;
-    const double dp = (vs[c.after] + vf[c.after]) - (vs[c.before] + vf[c.before]);
-    EXPECT_NEAR(dp, spring_impulse, 1e-6);
+    expect_momentum_exchanged(r, c, 1e-6);
     // Energy: the gain the explicit coupling predicts.
     const double v_rel = vf[c.before] - vs[c.before];
     const double predicted = 0.25 * v_rel * v_rel * (std::exp(M_PI * w * h / 2.0) - 1.0);
-    const double gain = energy(c.after) - energy(c.before);
+    const double gain = energy[c.after] - energy[c.before];
     EXPECT_NEAR(gain, predicted, 0.1 * predicted);
   }
-  // Between and after the collisions nothing but the exact MassSpringDamper steps: energy kept.
-  for (std::size_t i = collisions[0].after; i < collisions[1].before; ++i)
-    ASSERT_NEAR(energy(i), energy(collisions[0].after), 1e-9) << "t = " << t[i];
 
   // The outcome: the first collision stops the free block and starts the spring block at
   // 1 m/s; the second sends the free block back at 1 m/s (each up to the 1.1 % energy gain,
@@ -72,7 +123,64 @@ TEST(NewtonsCradle, ExchangesMomentumAndKeepsEnergyTwice) {
   EXPECT_NEAR(vs[collisions[0].after], 1.0, 0.01);
   EXPECT_NEAR(vf.back(), -1.0, 0.015);
   for (std::size_t i = collisions[1].after; i < r.rows(); ++i)
-    ASSERT_LT(0.5 * (vs[i] * vs[i] + xs[i] * xs[i]), 0.01 * energy(0)) << "t = " << t[i];
+    ASSERT_LT(0.5 * (vs[i] * vs[i] + xs[i] * xs[i]), 0.01 * energy[0]) << "t = " << t[i];
+}
+
+/// The numbers of the adaptive algorithm's summary line.
+struct Summary {
+  long steps = -1;
+  double residual_in_all = NAN;  ///< [J]
+};
+
+Summary read_summary(const std::string& master_output) {
+  static const std::regex line(R"(lwr-cosim: (\d+) steps \(\d+ rejected\).*\(([-+0-9.e]+) J in all\))");
+  std::smatch m;
+  Summary s;
+  if (std::regex_search(master_output, m, line)) {
+    s.steps = std::stol(m[1]);
+    s.residual_in_all = std::stod(m[2]);
+  }
+  return s;
+}
+
+TEST(NewtonsCradle, AdaptiveAsShippedGainsAtMostAThousandthPerCollision) {
+  // As shipped: the adaptive algorithm from the annotation, rows every 1 ms.
+  const Result r = run_scenario("newtons_cradle", "", "adaptive");
+  const auto& t = r["time"];
+  const auto& xs = r["spring_block.x"];
+  const auto& vs = r["spring_block.v"];
+  const auto& vf = r["free_block.v"];
+  ASSERT_NEAR(t[1] - t[0], 1e-3, 1e-12) << "rows at the annotation's output interval";
+  const std::vector<double> energy = total_energy(r);
+  const std::vector<Collision> collisions = expect_two_collisions(r, energy);
+  ASSERT_EQ(collisions.size(), 2u);
+
+  double gain_in_all = 0.0;
+  for (const Collision& c : collisions) {
+    SCOPED_TRACE("collision at t = " + std::to_string(t[c.before]));
+    // The rows are 1 ms apart here: the trapezoidal spring impulse is good to about 1e-7 N.s.
+    expect_momentum_exchanged(r, c, 1e-6);
+    // The held force still gains (0.08 %), never loses, and stays within the bar of 0.1 %.
+    const double gain = energy[c.after] - energy[c.before];
+    EXPECT_GT(gain, 0.0);
+    EXPECT_LE(gain, 1e-3 * energy[c.before]);
+    gain_in_all += gain;
+  }
+
+  // The exchange, within 1 %: the free block leaves at -1 m/s and the spring block is at rest
+  // (its oscillation's amplitude sqrt(x^2 + v^2) with C = I = 1, in m/s).
+  EXPECT_NEAR(vs[collisions[0].after], 1.0, 0.01);
+  EXPECT_NEAR(vf[collisions[0].after], 0.0, 0.01);
+  EXPECT_NEAR(vf.back(), -1.0, 0.01);
+  EXPECT_LT(std::hypot(vs.back(), xs.back()), 0.01);
+
+  // The summary: the bond's residual is the energy the coupling created (what the rows show,
+  // within 5 %), and the steps stay few: about 4000 between the collisions at the output
+  // interval and 2500 in each collision (today's fixed 1e-4 s step takes 40000).
+  const Summary summary = read_summary(r.master_output);
+  ASSERT_GT(summary.steps, 0) << "no summary line in:\n" << r.master_output;
+  EXPECT_NEAR(summary.residual_in_all, gain_in_all, 0.05 * gain_in_all);
+  EXPECT_LT(summary.steps, 10000);
 }
 
 }  // namespace
