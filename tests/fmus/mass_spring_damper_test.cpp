@@ -203,6 +203,77 @@ TEST_F(MassSpringDamper, ResetGivesAFreshInstanceThatRunsTheSameAgain) {
   EXPECT_TRUE(identical(run(*instance, 0, 500, 1e-3), first));
 }
 
+// ---- contact slots ----
+
+/// Slot 1 of `instance`: a wall in front of the mass, `gap` [m] ahead of its face at
+/// x + 0.05 m (a contact world's speculative slot), pushing it towards -x; linear contact law
+/// of stiffness k, no damping, no friction.
+void set_wall_slot(FmuInstance& instance, const ModelDescription& md, double gap, double k) {
+  const char* names[] = {"contact[1].depth", "contact[1].point[1]", "contact[1].normal[1]",
+                         "contact_law.stiffness", "contact_law.exponent", "contact_law.damping",
+                         "contact_law.friction_coefficient"};
+  const double values[] = {-gap, 0.05 + 0.5 * gap, -1.0, k, 1.0, 0.0, 0.0};
+  for (int i = 0; i < 7; ++i) ASSERT_EQ(instance.set_real(md.vr(names[i]), values[i]), fmi2OK) << names[i];
+}
+
+TEST_F(MassSpringDamper, ContactSlotBouncesTheFreeBlockOffAWallWithinOneStep) {
+  // A free 2 kg block at 1 m/s, 2 mm from a wall of 1e4 N/m, over one 0.1 s step: it flies
+  // 2 ms, is in contact for half a period pi / w (w = sqrt(k / I)), leaves at -1 m/s.
+  constexpr double I = 2.0, k = 1e4, gap = 0.002, v0 = 1.0;
+  const double w = std::sqrt(k / I);
+  const double touch = gap / v0, leave = touch + M_PI / w;
+  for (const double h : {0.1, 0.02}) {
+    SCOPED_TRACE("step " + std::to_string(h) + " s");
+    auto instance = started(I, 0.0, 0.0, 0.0, 0.0, v0);
+    set_wall_slot(*instance, *md_, gap, k);
+    ASSERT_EQ(instance->do_step(0.0, h), fmi2OK) << instance->log_text();
+    double x = 0.0, v = 0.0, depth = 0.0;
+    if (h > leave) {
+      x = gap - v0 * (h - leave);
+      v = -v0;
+    } else {  // still in contact: the depth is the spring's half swing
+      depth = v0 / w * std::sin(w * (h - touch));
+      x = gap + depth;
+      v = v0 * std::cos(w * (h - touch));
+    }
+    EXPECT_NEAR(instance->real(vr("x")), x, 1e-9);
+    EXPECT_NEAR(instance->real(vr("v")), v, 1e-8);
+    EXPECT_NEAR(instance->real(vr("port_f")), -k * depth, 1e-5) << "the force at the end of the step";
+  }
+}
+
+TEST_F(MassSpringDamper, EmptySlotsLeaveTheExactStepAndPortForceIsTheInput) {
+  auto plain = started(1.0, 1.0, 0.3, 0.7, 0.0, 0.2);
+  auto with_empty_slot = started(1.0, 1.0, 0.3, 0.7, 0.0, 0.2);
+  // A slot without its normal is empty, whatever its other values.
+  ASSERT_EQ(with_empty_slot->set_real(vr("contact[1].depth"), 0.01), fmi2OK);
+  ASSERT_EQ(with_empty_slot->set_real(vr("contact[1].point[1]"), 0.05), fmi2OK);
+  EXPECT_TRUE(identical(run(*with_empty_slot, 0, 100, 1e-3), run(*plain, 0, 100, 1e-3)));
+  EXPECT_EQ(plain->real(vr("port_f")), 0.7);
+}
+
+TEST_F(MassSpringDamper, ContactSlotStepsReplayBitForBitAfterARollback) {
+  auto instance = started(1.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+  set_wall_slot(*instance, *md_, 0.001, 1e4);
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmu_->fmi2GetFMUstate(instance->component(), &state), fmi2OK);
+  // One step across the touch, into the contact (the slot holds the wall relative to where
+  // the step starts, so it is a single step here; a contact world would update it).
+  const auto first = run(*instance, 0, 1, 0.02);
+  ASSERT_EQ(fmu_->fmi2SetFMUstate(instance->component(), state), fmi2OK);
+  EXPECT_TRUE(identical(run(*instance, 0, 1, 0.02), first));
+  EXPECT_LT(first.back().v, 0.0) << "the wall turned it back";
+  ASSERT_EQ(fmu_->fmi2FreeFMUstate(instance->component(), &state), fmi2OK);
+}
+
+TEST_F(MassSpringDamper, AnUnusableContactLawWithAnActiveSlotIsAnError) {
+  auto instance = started(1.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+  set_wall_slot(*instance, *md_, 0.001, 0.0);  // a contact of no stiffness
+  EXPECT_EQ(instance->do_step(0.0, 1e-3), fmi2Error);
+  EXPECT_TRUE(instance->logged("the contact slots' law (contact_law.*) is unusable: contact stiffness must be"))
+      << instance->log_text();
+}
+
 // ---- FMU state ----
 
 TEST_F(MassSpringDamper, GetAndSetStateReplaysBitForBit) {

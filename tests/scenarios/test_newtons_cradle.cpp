@@ -8,18 +8,24 @@
 // differs from this ideal exchange, but only by 1e-9 m/s in the free block's final velocity and
 // 4e-5 m/s in the spring block's final swing: the ideal exchange is the reference for the 1 % bar.
 //
-// The held force. Each block holds the contact world's force over a communication step while
-// both move, the explicit coupling of every co-simulation without iteration. For the relative
-// motion during a collision (reduced mass 1/2 kg, contact spring k, w = sqrt(2 k / 1 kg)) a
-// step with the force of its start multiplies the energy of that motion by 1 + (w h)^2 / 2
-// (the determinant of the step's matrix), so a collision of duration pi / w gains
+// The held force (newtons_cradle_held.ssd, the plain interface). Each block holds the contact
+// world's force over a communication step while both move, the explicit coupling of every
+// co-simulation without iteration. For the relative motion during a collision (reduced mass
+// 1/2 kg, contact spring k, w = sqrt(2 k / 1 kg)) a step with the force of its start multiplies
+// the energy of that motion by 1 + (w h)^2 / 2 (the determinant of the step's matrix), so a
+// collision of duration pi / w gains
 //   dE = E_rel (exp(pi w h / 2) - 1),   E_rel = (1/2) (1/2 kg) v_rel^2,
 // about 1.1 % of the total at k = 1e4 N/m, h = 1e-4 s. The fixed-step test checks the gain
 // against this prediction (within 10 %), so both an unexplained loss and an unexplained gain
 // fail. The same error, (k v_rel^2 / 2) h^2 per step, is what the contact bond's energy
-// residual measures; the scenario as shipped lets the adaptive master keep it below its
-// tolerance (2e-7 J per step), and its test checks the bar of issue 13: at most 0.1 % energy
-// gain per collision, final velocities within 1 % of the exchange.
+// residual measures: under the adaptive algorithm the residual's sum is the gain, and it takes
+// a tolerance of 2e-7 J per step (2500 steps per collision) to meet the bar of issue 13, at
+// most 0.1 % energy gain per collision and final velocities within 1 % of the exchange.
+//
+// The contact slots (newtons_cradle.ssd, as shipped). Each block integrates the contact law
+// along its step, the other block moving on at its velocity of the step's start; the error
+// left is that velocity's change within the step. The scenario meets the bar at its output
+// interval of 1 ms (0.007 % per collision), in hardly more steps than rows.
 //
 // Momentum: the contact forces on the two blocks are equal and opposite at every step, so the
 // total momentum changes only by the spring's impulse, which the tests integrate.
@@ -90,10 +96,9 @@ std::vector<Collision> expect_two_collisions(const Result& r, const std::vector<
   return collisions;
 }
 
-TEST(NewtonsCradle, FixedStepGainsWhatTheHeldForcePredicts) {
-  // Today's fixed-step Gauss-Seidel at 1e-4 s, a row at every communication point.
-  const Result r = run_scenario("newtons_cradle", "--algorithm gauss-seidel --step-size 1e-4 --output-interval 1e-4",
-                                "fixed_step");
+TEST(NewtonsCradle, FixedStepHeldForceGainsWhatTheZeroOrderHoldPredicts) {
+  // The held-force variant as it ships: Gauss-Seidel at 1e-4 s, a row at every step.
+  const Result r = run_scenario("newtons_cradle_held");
   const auto& t = r["time"];
   const auto& xs = r["spring_block.x"];
   const auto& vs = r["spring_block.v"];
@@ -143,44 +148,60 @@ Summary read_summary(const std::string& master_output) {
   return s;
 }
 
-TEST(NewtonsCradle, AdaptiveAsShippedGainsAtMostAThousandthPerCollision) {
-  // As shipped: the adaptive algorithm from the annotation, rows every 1 ms.
-  const Result r = run_scenario("newtons_cradle", "", "adaptive");
+/// The bar of issue 13 on an adaptive run with rows every 1 ms: momentum exchanged, at most
+/// 0.1 % energy change per collision, the exchange within 1 %. Returns the energy change of
+/// both collisions [J].
+double expect_the_bar(const Result& r) {
   const auto& t = r["time"];
   const auto& xs = r["spring_block.x"];
   const auto& vs = r["spring_block.v"];
   const auto& vf = r["free_block.v"];
-  ASSERT_NEAR(t[1] - t[0], 1e-3, 1e-12) << "rows at the annotation's output interval";
+  EXPECT_NEAR(t[1] - t[0], 1e-3, 1e-12) << "rows at the output interval";
   const std::vector<double> energy = total_energy(r);
   const std::vector<Collision> collisions = expect_two_collisions(r, energy);
-  ASSERT_EQ(collisions.size(), 2u);
-
-  double gain_in_all = 0.0;
+  if (collisions.size() != 2) return NAN;
+  double change_in_all = 0.0;
   for (const Collision& c : collisions) {
     SCOPED_TRACE("collision at t = " + std::to_string(t[c.before]));
     // The rows are 1 ms apart here: the trapezoidal spring impulse is good to about 1e-7 N.s.
     expect_momentum_exchanged(r, c, 1e-6);
-    // The held force still gains (0.08 %), never loses, and stays within the bar of 0.1 %.
-    const double gain = energy[c.after] - energy[c.before];
-    EXPECT_GT(gain, 0.0);
-    EXPECT_LE(gain, 1e-3 * energy[c.before]);
-    gain_in_all += gain;
+    const double change = energy[c.after] - energy[c.before];
+    EXPECT_LE(std::abs(change), 1e-3 * energy[c.before]);
+    change_in_all += change;
   }
-
-  // The exchange, within 1 %: the free block leaves at -1 m/s and the spring block is at rest
-  // (its oscillation's amplitude sqrt(x^2 + v^2) with C = I = 1, in m/s).
+  // The exchange, within 1 %: the spring block leaves at 1 m/s, the free block stops; then the
+  // free block leaves at -1 m/s and the spring block is at rest (its oscillation's amplitude
+  // sqrt(x^2 + v^2) with C = I = 1, in m/s).
   EXPECT_NEAR(vs[collisions[0].after], 1.0, 0.01);
   EXPECT_NEAR(vf[collisions[0].after], 0.0, 0.01);
   EXPECT_NEAR(vf.back(), -1.0, 0.01);
   EXPECT_LT(std::hypot(vs.back(), xs.back()), 0.01);
+  return change_in_all;
+}
 
-  // The summary: the bond's residual is the energy the coupling created (what the rows show,
-  // within 5 %), and the steps stay few: about 4000 between the collisions at the output
-  // interval and 2500 in each collision (today's fixed 1e-4 s step takes 40000).
+TEST(NewtonsCradle, AdaptiveHeldForceMeetsTheBarOnlyAtATinyTolerance) {
+  const Result r = run_scenario("newtons_cradle_held", "--algorithm adaptive --output-interval 1e-3 --energy-tolerance 2e-7",
+                                "adaptive");
+  const double gain = expect_the_bar(r);
+  EXPECT_GT(gain, 0.0) << "the held force only ever gains (0.08 % a collision)";
+  // The bond's residual is the energy the held force created (what the rows show, within 5 %);
+  // the steps: about 4000 at the output interval between the collisions and 2500 in each
+  // (the fixed 1e-4 s step takes 40000).
   const Summary summary = read_summary(r.master_output);
   ASSERT_GT(summary.steps, 0) << "no summary line in:\n" << r.master_output;
-  EXPECT_NEAR(summary.residual_in_all, gain_in_all, 0.05 * gain_in_all);
+  EXPECT_NEAR(summary.residual_in_all, gain, 0.05 * gain);
   EXPECT_LT(summary.steps, 10000);
+}
+
+TEST(NewtonsCradle, AsShippedTheContactSlotsMeetTheBarAtTheOutputInterval) {
+  const Result r = run_scenario("newtons_cradle");
+  expect_the_bar(r);
+  // Every contact in a slot: nothing of it held.
+  for (std::size_t i = 0; i < r.rows(); ++i) ASSERT_EQ(r["contact.unslotted_contacts"][i], 0.0) << "row " << i;
+  // The steps: one per 1 ms row (4000), in the collisions too, and a few the controller split.
+  const Summary summary = read_summary(r.master_output);
+  ASSERT_GT(summary.steps, 0) << "no summary line in:\n" << r.master_output;
+  EXPECT_LE(summary.steps, 4100);
 }
 
 }  // namespace
