@@ -12,7 +12,6 @@
 //   parameters 4 I, 5 C, 6 R, 7 x0, 8 v0
 // F alone is the plain interface: the force held over the step, integrated exactly. Connected
 // slots make the step integrate the contact law along it (mass_spring_damper.hpp).
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
