@@ -62,7 +62,7 @@ SlotDynamics::SlotForce SlotDynamics::slot_force(double t, double x, double v) c
     out.force += c.force.force_on_B.x();
     // The depth falls by n_x per metre along x, and the normal force acts along n: -dF/dx.
     out.stiffness += c.normal_stiffness * n_x * n_x;
-    out.damping += c.normal_damping * n_x * n_x + c.friction_damping * (1.0 - n_x * n_x);
+    out.damping += c.normal_damping * n_x * n_x + c.friction_damping_across * (1.0 - n_x * n_x);
   }
   return out;
 }
