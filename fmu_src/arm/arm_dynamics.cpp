@@ -27,7 +27,8 @@ ArmDynamics::ArmDynamics(physics::SerialChain chain)
   slot_wrench_.resize(n);
   offset_.resize(n);
   applied_.resize(n);
-  J_link_.resize(6, n);
+  link_jacobians_.assign(n, physics::MatrixX::Zero(6, n));
+  link_jacobian_valid_.assign(n, 0);
   J_point_.resize(3, n);
   contacts_.resize(n);
   X_C_.resize(n);
@@ -50,15 +51,20 @@ void ArmDynamics::begin_step(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     const physics::Pose X = physics::com_pose(chain_, ws_, k);
     for (int m = 0; m < contact::kContactSlots; ++m) p0_[k][m] = X.transform_point(slots[k][m].point_C);
   }
-  evaluated_ = false;
-  evaluated_ = false;  // new slots and a new start: nothing kept from the last step
+  // The slots' wrenches at the start, and the offsets that make the applied wrench the input
+  // there; then the applied wrenches exactly as evaluate_slots() would compute them at (t, x),
+  // which it may therefore keep.
   for (int k = 0; k < n; ++k) offset_[k] = physics::Wrench{};
-  evaluate_slots(t, x);
+  slot_contacts(t);
   for (int k = 0; k < n; ++k) {
     offset_[k].moment = wrenches[k].moment - slot_wrench_[k].moment;
     offset_[k].force = wrenches[k].force - slot_wrench_[k].force;
+    applied_[k].moment = offset_[k].moment + slot_wrench_[k].moment;
+    applied_[k].force = offset_[k].force + slot_wrench_[k].force;
   }
-  evaluated_ = false;  // applied_ was computed with the zero offsets
+  evaluated_ = true;
+  evaluated_t_ = t;
+  evaluated_x_ = x;
 }
 
 void ArmDynamics::save_step_start(double* out) const {
@@ -98,7 +104,16 @@ void ArmDynamics::evaluate_slots(double t, const Eigen::Ref<const Eigen::VectorX
   if (evaluated_ && t == evaluated_t_ && x == evaluated_x_) return;
   const int n = chain_.dof();
   physics::forward_kinematics(chain_, ws_, x.head(n), x.tail(n));
+  slot_contacts(t);
+  evaluated_ = true;
+  evaluated_t_ = t;
+  evaluated_x_ = x;
+}
+
+void ArmDynamics::slot_contacts(double t) {
+  const int n = chain_.dof();
   for (int k = 0; k < n; ++k) {
+    link_jacobian_valid_[k] = 0;
     physics::Wrench& W = slot_wrench_[k];
     W.moment.setZero();
     W.force.setZero();
@@ -125,30 +140,30 @@ void ArmDynamics::evaluate_slots(double t, const Eigen::Ref<const Eigen::VectorX
     applied_[k].moment = offset_[k].moment + W.moment;
     applied_[k].force = offset_[k].force + W.force;
   }
-  evaluated_ = true;
-  evaluated_t_ = t;
-  evaluated_x_ = x;
 }
 
-void ArmDynamics::point_jacobian(const physics::Vec3& r_C) {
+const physics::MatrixX& ArmDynamics::link_jacobian(int k) {
+  if (!link_jacobian_valid_[k]) {
+    physics::link_jacobian(chain_, ws_, k, link_jacobians_[k]);
+    link_jacobian_valid_[k] = 1;
+  }
+  return link_jacobians_[k];
+}
+
+void ArmDynamics::point_jacobian(const physics::MatrixX& J_link, const physics::Vec3& r_C) {
   // The point's velocity in C is v + omega x r = (J_v - [r]x J_omega) qd.
-  J_point_.noalias() = J_link_.bottomRows(3) - physics::skew(r_C) * J_link_.topRows(3);
+  J_point_.noalias() = J_link.bottomRows(3) - physics::skew(r_C) * J_link.topRows(3);
 }
 
 void ArmDynamics::add_slot_jacobian() {
   const int n = chain_.dof();
   for (int k = 0; k < n; ++k) {
-    bool jacobian_done = false;
     const physics::Pose& X = X_C_[k];
     for (int m = 0; m < contact::kContactSlots; ++m) {
       const contact::ContactSlot& s = slots[k][m];
       const contact::SlotContact& c = contacts_[k][m];
       if (!s.active() || c.force.normal_force <= 0.0) continue;
-      if (!jacobian_done) {
-        physics::link_jacobian(chain_, ws_, k, J_link_);
-        jacobian_done = true;
-      }
-      point_jacobian(s.point_C);
+      point_jacobian(link_jacobian(k), s.point_C);
       const physics::Vec3 n_C = X.R.transpose() * s.normal_W;
       a_.noalias() = J_point_.transpose() * n_C;  // d depth / d q = -a
       K_.noalias() += c.normal_stiffness * (a_ * a_.transpose());
@@ -211,17 +226,12 @@ double ArmDynamics::stiff_rate(double t, const Eigen::Ref<const Eigen::VectorXd>
   // point taken as sum_j (J_j . u)^2 / D_j.
   evaluate_slots(t, x);
   for (int k = 0; k < n; ++k) {
-    bool jacobian_done = false;
     const physics::Pose& X = X_C_[k];
     for (int m = 0; m < contact::kContactSlots; ++m) {
       const contact::ContactSlot& s = slots[k][m];
       const contact::SlotContact& c = contacts_[k][m];
       if (!s.active() || c.force.normal_force <= 0.0) continue;
-      if (!jacobian_done) {
-        physics::link_jacobian(chain_, ws_, k, J_link_);
-        jacobian_done = true;
-      }
-      point_jacobian(s.point_C);
+      point_jacobian(link_jacobian(k), s.point_C);
       const physics::Vec3 n_C = X.R.transpose() * s.normal_W;
       double normal_inverse_mass = 0.0, tangent_inverse_mass = 0.0;
       for (int j = 0; j < n; ++j) {
@@ -305,12 +315,19 @@ double ArmDynamics::fastest_joint_rate(double t, const Eigen::Ref<const Eigen::V
   return fastest;
 }
 
+void ArmDynamics::forward_kinematics(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  const int n = chain_.dof();
+  physics::forward_kinematics(chain_, ws_, x.head(n), x.tail(n));
+  // At another state the kept contacts and link Jacobians no longer match the workspace.
+  if (evaluated_ && x != evaluated_x_) evaluated_ = false;
+}
+
 EnergyFlows ArmDynamics::energy_flows(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
   const int n = chain_.dof();
   const auto q = x.head(n);
   const auto qd = x.tail(n);
   const std::vector<physics::Wrench>& applied = applied_wrenches(t, x);
-  physics::forward_kinematics(chain_, ws_, q, qd);
+  forward_kinematics(x);
   EnergyFlows e;
   const physics::JointEffects effects = physics::passive_torques(chain_, q, qd, tau_total_);
   e.kinetic = physics::kinetic_energy(chain_, ws_);

@@ -100,6 +100,9 @@ class ArmDynamics final : public integrator::OdeSystem {
   /// joint and sets `joint` to it.
   double fastest_joint_rate(double t, const Eigen::Ref<const Eigen::VectorXd>& x, int& joint);
 
+  /// Forward kinematics at x into the workspace (for the FMU's link outputs).
+  void forward_kinematics(const Eigen::Ref<const Eigen::VectorXd>& x);
+
   /// Forward kinematics at x, then the energies and port powers there (the collision power with
   /// the wrenches applied at (t, x)).
   EnergyFlows energy_flows(double t, const Eigen::Ref<const Eigen::VectorXd>& x);
@@ -126,11 +129,17 @@ class ArmDynamics final : public integrator::OdeSystem {
   double t0_ = 0.0;  ///< start of the step [s]
   std::vector<std::array<physics::Vec3, contact::kContactSlots>> p0_;  ///< slot points at the start
   std::vector<physics::Wrench> slot_wrench_, offset_, applied_;
-  physics::MatrixX J_link_;  ///< scratch: a link's Jacobian
+  /// The contacts' forces at the kinematics in ws_ (after forward_kinematics): contacts_,
+  /// slot_wrench_ and applied_; forgets the link Jacobians.
+  void slot_contacts(double t);
+  /// Link k's Jacobian at the kinematics in ws_, computed once per evaluated state.
+  const physics::MatrixX& link_jacobian(int k);
+  std::vector<physics::MatrixX> link_jacobians_;
+  std::vector<char> link_jacobian_valid_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_point_;  ///< scratch: a point's, in its link's C
   physics::VectorX a_, b_;
-  /// J_point_ for the point r_C (in C) of the link whose Jacobian is in J_link_.
-  void point_jacobian(const physics::Vec3& r_C);
+  /// J_point_ for the point r_C (in C) of the link whose Jacobian is J_link.
+  void point_jacobian(const physics::MatrixX& J_link, const physics::Vec3& r_C);
 
   // The approximate Jacobian at the step's start and its factorisation.
   physics::MatrixX M_, D_, K_, A_;

@@ -569,7 +569,7 @@ class ArmModel final : public fmu::Model {
       v.power_friction = e.power_friction;
       v.power_limit_walls = e.power_walls;
     } else if (links) {
-      physics::forward_kinematics(dynamics_->chain(), dynamics_->workspace(), x.head(kJoints), x.tail(kJoints));
+      dynamics_->forward_kinematics(x);
     }
     if (!links) return;
     const physics::SerialChain& chain = dynamics_->chain();
