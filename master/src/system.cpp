@@ -1,6 +1,7 @@
 #include "master/system.hpp"
 
 #include <map>
+#include <set>
 
 #include "master/error.hpp"
 
@@ -226,28 +227,52 @@ std::vector<Slave*> System::slaves() const {
   return list;
 }
 
-std::vector<Feedthrough> System::feedthroughs() const {
-  std::vector<Feedthrough> list;
+const std::vector<Feedthrough>& System::feedthroughs() const {
+  if (feedthroughs_computed_) return feedthroughs_;
+  // Only what the step order and the loop check can use: an input that a connection feeds,
+  // to an output that a connection takes elsewhere (a loop runs through both); and, for an
+  // input whose feedthroughs all end in outputs nobody is connected to, one of them, which
+  // still asks that its source step first. (A ContactWorld's 450 outputs each depend on its 91
+  // inputs: 41,000 pairs, of which the order and the check need these.)
+  std::set<VariableId> fed, taken;
+  for (const Connection& c : connections_) {
+    fed.insert(c.target);
+    taken.insert(c.source);
+  }
+  std::set<VariableId> represented;
+  std::vector<Feedthrough>& list = feedthroughs_;
+  list.clear();
+  std::vector<Feedthrough> unconnected;
   for (std::size_t k = 0; k < components_.size(); ++k) {
     const ModelDescription& md = components_[k].fmu->model_description();
     auto id = [&](const ScalarVariable& v) {
       return VariableId{k, value_type_of(v.type), v.value_reference};
     };
+    auto add = [&](const ScalarVariable& input, const ScalarVariable& output) {
+      if (input.causality != Causality::input) return;
+      const VariableId in = id(input);
+      if (!fed.count(in)) return;
+      const VariableId out = id(output);
+      if (taken.count(out)) {
+        list.push_back({in, out});
+        represented.insert(in);
+      } else if (!represented.count(in)) {
+        unconnected.push_back({in, out});
+        represented.insert(in);
+      }
+    };
     for (const auto& u : md.model_structure.outputs) {
       const ScalarVariable& output = md.variables.at(u.index - 1);
       if (u.dependencies) {
-        for (std::size_t d : *u.dependencies) {
-          const ScalarVariable& input = md.variables.at(d - 1);
-          if (input.causality == Causality::input) list.push_back({id(input), id(output)});
-        }
+        for (std::size_t d : *u.dependencies) add(md.variables.at(d - 1), output);
       } else {
         // No dependencies attribute: FMI 2.0 says the output may depend on every input.
-        for (const auto& input : md.variables) {
-          if (input.causality == Causality::input) list.push_back({id(input), id(output)});
-        }
+        for (const auto& input : md.variables) add(input, output);
       }
     }
   }
+  list.insert(list.end(), unconnected.begin(), unconnected.end());
+  feedthroughs_computed_ = true;
   return list;
 }
 

@@ -34,7 +34,7 @@ add_custom_command(OUTPUT ${lwr_table_mjcf}
 add_custom_target(lwr_table_mjcf DEPENDS ${lwr_table_mjcf})
 if(TARGET lwr_contact_world_replay AND TARGET lwr-cosim AND TARGET LwrArm_fmu AND TARGET lwr_scenarios)
   add_executable(bench_contact bench_contact.cpp)
-  target_link_libraries(bench_contact PRIVATE lwr_contact_world_replay)
+  target_link_libraries(bench_contact PRIVATE lwr_contact_world_replay lwr_master)
   if(mujoco_FOUND)
     target_link_libraries(bench_contact PRIVATE mujoco::mujoco lwr_contact)
     target_compile_definitions(bench_contact PRIVATE LWR_HAVE_MUJOCO=1

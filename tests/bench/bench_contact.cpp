@@ -16,7 +16,8 @@
 //    and with the time constant at twice the step (the smallest MuJoCo allows); ours through
 //    the lwr-cosim executable, CPU time of the child process (wait4), the penetration and joint
 //    angles read from its result CSV; and the in-process run through the master library
-//    (run_ours_in_process below: not yet written).
+//    (run_ours_in_process: the same system through the master library in this process, no
+//    result file, which prices the master and the CSV).
 // 2. the cost of contact per step at rest: MuJoCo's step resting on the table with contacts on
 //    and off, its collision detection (mj_collision) and its constraint stages (making them and
 //    solving them, each timed by calling it again and again on the state at rest);
@@ -54,6 +55,9 @@
 #endif
 
 #include "contact_world_replay.hpp"
+#include "master/execution.hpp"
+#include "master/system.hpp"
+#include "master/system_structure.hpp"
 
 namespace {
 
@@ -297,14 +301,15 @@ RestingCost mujoco_resting(MujocoModel& mj, const Options& o) {
 // ---- ours ----
 
 /// lwr-cosim run SSD --output-file CSV as a child process; its CPU time (user + system) [s].
-double run_cosim(const Options& o, const std::string& csv) {
+double run_cosim(const Options& o, const std::string& csv, bool every_output = false) {
   // Its progress and summary go to a log beside the result: the table is the output here.
   const std::string log = csv + ".log";
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
     if (FILE* f = std::fopen(log.c_str(), "w")) dup2(fileno(f), STDERR_FILENO);
-    const char* argv[] = {o.cosim.c_str(), "run", o.ssd.c_str(), "--stop-time", nullptr, "--output-file", csv.c_str(), nullptr};
+    const char* argv[] = {o.cosim.c_str(), "run", o.ssd.c_str(), "--stop-time", nullptr, "--output-file", csv.c_str(),
+                          every_output ? "--output-variables" : nullptr, "*", nullptr};
     const std::string stop = std::to_string(o.stop_time);
     argv[4] = stop.c_str();
     execv(o.cosim.c_str(), const_cast<char* const*>(argv));
@@ -328,14 +333,75 @@ double run_cosim(const Options& o, const std::string& csv) {
 }
 
 /// The scenario in this process through the master library, without the result CSV: the
-/// master's share of the cost (lwr-cosim minus this) and the FMUs' alone.
-///
-/// TODO(issue 14, lead): run arm_on_table.ssd through the master library here (the same
-/// system, algorithm and step as `lwr-cosim run`, no observer writing a file), timing this
-/// thread's CPU, and fill the Run as run_ours does (steps, deepest penetration, q at the end
-/// from the ContactWorld's and the arm's outputs at the last step). Until then it returns
-/// nothing and the table says so.
-std::optional<Run> run_ours_in_process(const Options&) { return std::nullopt; }
+/// master's share of the cost (lwr-cosim minus this) and the FMUs' alone. The same system,
+/// algorithm, steps and output interval as `lwr-cosim run`; at each output time only the
+/// deepest penetration is read, and the joint angles at the end. The FMUs are loaded once;
+/// each repeat instantiates them again (that is in the time, as it is in lwr-cosim's).
+std::optional<Run> run_ours_in_process(const Options& o) {
+  namespace m = lwr::master;
+  Run r;
+  r.who = "ours, in process";
+  r.method = "the master library, no result file";
+  r.contacts = "Hunt-Crossley, k 1e8";
+  const m::SystemStructure structure = m::read_system_structure(o.ssd);
+  for (int repeat = 0; repeat < std::max(1, o.repeats / 2); ++repeat) {
+    const double t0 = thread_seconds();
+    m::LogSettings log;
+    log.level = m::LogLevel::error;
+    std::unique_ptr<m::System> system = m::System::from_structure(structure, log);
+    m::ExecutionSettings settings;
+    settings.start_time = 0.0;
+    settings.stop_time = o.stop_time;
+    settings.step_size = structure.default_experiment.step_size.value_or(1e-3);
+    settings.adaptive = structure.algorithm.value_or("") == "adaptive";
+    settings.output_interval = structure.output_interval;
+    if (structure.energy_tolerance) settings.energy_tolerance = *structure.energy_tolerance;
+    if (structure.relative_energy_tolerance) settings.relative_energy_tolerance = *structure.relative_energy_tolerance;
+    if (structure.min_step_size) settings.min_step_size = *structure.min_step_size;
+    settings.max_step_size = structure.max_step_size;
+    std::vector<m::PowerBondIds> bond_ids;
+    std::vector<std::pair<std::size_t, std::size_t>> flow_first;
+    for (const m::System::Bond& b : system->bonds()) {
+      m::PowerBondIds ids{b.name, {}};
+      for (const m::System::BondPort& p : b.ports) {
+        ids.ports.push_back({p.effort, p.flow, p.applied_effort, p.power_factor});
+        flow_first.emplace_back(p.flow.slave, p.effort.slave);
+      }
+      bond_ids.push_back(std::move(ids));
+    }
+    const auto slaves = system->slaves();
+    auto order = m::gauss_seidel_order(slaves.size(), system->connections(), system->feedthroughs(), flow_first);
+    m::Algorithm algorithm(slaves, system->connections(), m::AlgorithmKind::gauss_seidel, order,
+                           m::PowerBonds::monitored(bond_ids));
+    m::PowerBonds bonds(algorithm, bond_ids);
+    const m::System::Variable penetration = system->find("contact.max_penetration");
+    std::vector<m::System::Variable> q;
+    for (int j = 1; j <= 7; ++j) q.push_back(system->find("arm.q[" + std::to_string(j) + "]"));
+    struct Hooks : m::ExecutionHooks {
+      m::Slave* contact;
+      fmi2ValueReference penetration;
+      double deepest = 0.0;
+      void record(double) override {
+        double d = 0.0;
+        contact->get_real(&penetration, 1, &d);
+        deepest = std::max(deepest, d);
+      }
+    } hooks;
+    hooks.contact = system->components()[penetration.component].slave.get();
+    hooks.penetration = penetration.variable->value_reference;
+    const m::ExecutionResult result = m::execute(algorithm, settings, hooks, &bonds);
+    if (result.status != m::ExecutionStatus::completed) throw std::runtime_error("in process: " + result.message);
+    r.cpu_seconds.push_back(thread_seconds() - t0);
+    r.steps = static_cast<long>(result.steps);
+    r.deepest = hooks.deepest;
+    for (int j = 0; j < 7; ++j) {
+      m::Slave* arm = system->components()[q[j].component].slave.get();
+      const fmi2ValueReference vr = q[j].variable->value_reference;
+      arm->get_real(&vr, 1, &r.q_end[j]);
+    }
+  }
+  return r;
+}
 
 struct Ours {
   Run run;
@@ -359,10 +425,23 @@ Ours run_ours(const Options& o) {
   r.method = "LwrArm + ContactWorld (arm_on_table.ssd as shipped)";
   r.contacts = "Hunt-Crossley, k 1e8";
   try {
+    // Timed as shipped (the result holds what its annotation names); then once more with every
+    // output, untimed, for the ContactWorld replay (it needs the links' twists).
     for (int repeat = 0; repeat < std::max(1, o.repeats / 2); ++repeat) r.cpu_seconds.push_back(run_cosim(o, csv));
+    const std::string shipped_log = csv + ".log";
+    std::string summary;
+    if (FILE* f = std::fopen(shipped_log.c_str(), "r")) {
+      char line[512];
+      while (std::fgets(line, sizeof line, f))
+        if (std::strstr(line, " steps (")) summary = line;
+      std::fclose(f);
+    }
+    run_cosim(o, csv, true);
     const lwr::bench::ContactTrajectory t = lwr::bench::read_contact_trajectory(csv);
+    // The steps from lwr-cosim's summary line (the rows are at the output interval).
     r.steps = static_cast<long>(t.time.size()) - 1;
-    r.step = r.steps > 0 ? (t.time.back() - t.time.front()) / r.steps : 0.0;
+    if (const char* at = std::strstr(summary.c_str(), "lwr-cosim: ")) r.steps = std::atol(at + std::strlen("lwr-cosim: "));
+    r.step = 0.0;  // adaptive
     r.deepest = *std::max_element(t.max_penetration.begin(), t.max_penetration.end());
     r.q_end = t.q.back();
     // The ContactWorld alone, replayed on this run (free flight before the first impact at
@@ -418,15 +497,7 @@ int main(int argc, char** argv) {
     if (o.ours) {
       ours = run_ours(o);
       runs.push_back(ours->run);
-      if (std::optional<Run> in_process = run_ours_in_process(o)) {
-        runs.push_back(*in_process);
-      } else {
-        Run pending;
-        pending.who = "ours, in process";
-        pending.method = "the master library, no result file";
-        pending.note = "not measured yet (run_ours_in_process)";
-        runs.push_back(pending);
-      }
+      if (std::optional<Run> in_process = run_ours_in_process(o)) runs.push_back(*in_process);
     }
 #if LWR_HAVE_MUJOCO
     std::optional<RestingCost> resting;

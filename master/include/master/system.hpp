@@ -42,8 +42,9 @@ class System {
   const std::vector<Component>& components() const { return components_; }
   std::vector<Slave*> slaves() const;
   const std::vector<Connection>& connections() const { return connections_; }
-  /// Direct input -> output dependencies of every component, from its ModelStructure.
-  std::vector<Feedthrough> feedthroughs() const;
+  /// Direct input -> output dependencies of the components, from their ModelStructure, as far
+  /// as the connections can use them (see system.cpp); computed once, after the connections.
+  const std::vector<Feedthrough>& feedthroughs() const;
   /// "instance.variable" in a system, "variable" for a single FMU.
   std::string name_of(const VariableId& id) const;
   std::string name_of(const Variable& variable) const;
@@ -93,6 +94,8 @@ class System {
   std::optional<std::string> default_algorithm_;
   SystemStructure settings_;  ///< only the annotation's settings are kept
   std::vector<Bond> bonds_;
+  mutable std::vector<Feedthrough> feedthroughs_;
+  mutable bool feedthroughs_computed_ = false;
 };
 
 }  // namespace lwr::master
