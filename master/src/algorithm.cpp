@@ -222,14 +222,30 @@ std::optional<Algorithm::Refusal> Algorithm::step(double time, double step_size)
   return std::nullopt;
 }
 
+void Algorithm::copy_port_values(const std::vector<Ports>& from, std::vector<Ports>& to) {
+  // The values only: the references and sources do not change after construction, and the
+  // vectors' assignment reuses their capacity, so that saving every step allocates nothing.
+  auto copy = [](const auto& f, auto& t) {
+    t.outputs = f.outputs;
+    t.inputs = f.inputs;
+  };
+  to.resize(from.size());
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    copy(from[i].reals, to[i].reals);
+    copy(from[i].integers, to[i].integers);
+    copy(from[i].booleans, to[i].booleans);
+    copy(from[i].strings, to[i].strings);
+  }
+}
+
 void Algorithm::save_state() {
   for (Slave* s : slaves_) s->save_state();
-  saved_ports_ = ports_;
+  copy_port_values(ports_, saved_ports_);
 }
 
 void Algorithm::restore_state() {
   for (Slave* s : slaves_) s->restore_state();
-  ports_ = saved_ports_;
+  copy_port_values(saved_ports_, ports_);
 }
 
 }  // namespace lwr::master

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <charconv>
 #include <cstring>
 
@@ -16,6 +17,11 @@ namespace {
 // as exact as %.17g, a fraction of its cost (snprintf was a quarter of lwr-cosim's time with a
 // 190-column result) and without %.17g's trailing noise (0.1, not 0.10000000000000001).
 void append_csv_number(std::string& text, double value) {
+  // +0 is common (forces and wrenches of links not in contact) and is to_chars's "0" anyway.
+  if (value == 0.0 && !std::signbit(value)) {
+    text.push_back('0');
+    return;
+  }
   char buffer[32];  // the longest shortest form, "-2.2250738585072014e-308", has 24
   const std::to_chars_result end = std::to_chars(buffer, buffer + sizeof buffer, value);
   text.append(buffer, end.ptr);

@@ -521,6 +521,24 @@ bool Instance::resolve(const fmi2ValueReference vr[], std::size_t nvr, VariableT
     r.groups |= group_bit_[static_cast<std::size_t>(v - first)];
     r.has_parameter = r.has_parameter || v->causality == Causality::parameter;
   }
+  r.real_storage.clear();
+  r.real_low.clear();
+  r.real_high.clear();
+  if (type == VariableType::real && for_set) {
+    for (const Variable* v : resolved_) {
+      double* storage = std::get<RealAccess>(v->access).storage;
+      if (storage == nullptr) {
+        r.real_storage.clear();
+        r.real_low.clear();
+        r.real_high.clear();
+        break;
+      }
+      const std::size_t i = static_cast<std::size_t>(v - first);
+      r.real_storage.push_back(storage);
+      r.real_low.push_back(real_low_[i]);
+      r.real_high.push_back(real_high_[i]);
+    }
+  }
   r.settable_phase = ~0u;
   r.valid = true;
   return true;
@@ -830,6 +848,26 @@ std::optional<std::string> integer_refusal(const ModelInfo& info, const Variable
 
 fmi2Status Instance::set_real(const fmi2ValueReference vr[], std::size_t nvr,
                               const fmi2Real value[]) {
+  if (nvr == 0) return fmi2OK;
+  if (vr == nullptr || value == nullptr) return reject("vr or value is NULL with nvr > 0");
+  if (!resolve(vr, nvr, VariableType::real, "Real", true)) return fmi2Error;
+  // A master's call of every step: the same inputs, already found settable in this phase, all
+  // stored as doubles, no parameter to check with the model. Every value is checked against
+  // its bounds first (a NaN fails the comparisons), then all are written; anything else, a
+  // refusal included, takes the general path below, which says why.
+  const Resolution& r = *current_;
+  if (!r.real_storage.empty() && r.settable_phase == phase_ && !r.has_parameter) {
+    bool in_bounds = true;
+    for (std::size_t i = 0; i < nvr; ++i) {
+      const double x = value[i];
+      in_bounds = in_bounds && x >= r.real_low[i] && x <= r.real_high[i] && std::isfinite(x);
+    }
+    if (in_bounds) {
+      for (std::size_t i = 0; i < nvr; ++i) *r.real_storage[i] = value[i];
+      mark_outputs_stale();
+      return fmi2OK;
+    }
+  }
   const Variable* const first = table_.variables().data();
   auto check = [this, first](const Variable& v, fmi2Real x) -> std::optional<std::string> {
     const std::size_t i = static_cast<std::size_t>(&v - first);

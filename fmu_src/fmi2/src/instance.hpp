@@ -229,6 +229,10 @@ class Instance {
     unsigned settable_phase = ~0u;    ///< set: the phase in which all were found settable
     bool has_parameter = false;       ///< set: a parameter among them
     std::uint64_t last_use = 0;
+    /// Real variables all stored as doubles: their storage and bounds in call order, for
+    /// fmi2SetReal's loop of every step (empty otherwise).
+    std::vector<double*> real_storage;
+    std::vector<double> real_low, real_high;
   };
   /// Per kind of call, a few: an importer reads its connected outputs and its recorded ones
   /// with different arrays.

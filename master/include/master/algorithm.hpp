@@ -129,6 +129,7 @@ class Algorithm {
   };
   void read_outputs(std::size_t slave);
   void write_inputs(std::size_t slave);
+  static void copy_port_values(const std::vector<Ports>& from, std::vector<Ports>& to);
 
   std::vector<Slave*> slaves_;
   AlgorithmKind kind_;
