@@ -30,6 +30,10 @@ if(Python3_Interpreter_FOUND AND TARGET lwr-cosim AND TARGET LwrArm_fmu AND TARG
             --build-dir ${CMAKE_BINARY_DIR} --output ${CMAKE_CURRENT_BINARY_DIR}/long_run_20s)
   set_tests_properties(hard_use.long_run_20s PROPERTIES TIMEOUT 600)
 endif()
+# Its checks on made-up master output (a stuck controller, a lost summary, an unrecovered discard).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME hard_use.long_run_checks COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/long_run_checks_test.py)
+endif()
 
 # In a sanitized build (scripts/sanitize): each sanitizer reports a deliberate defect, so that a
 # run which lost its instrumentation cannot pass unnoticed. The names match the run's ctest
