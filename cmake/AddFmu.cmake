@@ -28,6 +28,15 @@ include_guard(GLOBAL)
 # A cache entry, not a plain variable: include_guard(GLOBAL) means the second directory that
 # includes this file does not run this line again.
 set(LWR_FMI2_EXPORTS_MAP "${CMAKE_CURRENT_LIST_DIR}/fmi2_exports.map" CACHE INTERNAL "")
+
+# Info-ZIP's zip, to store the binaries uncompressed: an importer extracts the FMU at every
+# load, and inflating the arm's 1.8 MB binary took more of lwr-cosim's start than anything
+# else (16 ms of 70 for the arm on the table); stored, extracting is a copy. Without zip the
+# FMU is packed by cmake -E tar, everything deflated (the same files, a smaller archive).
+find_program(LWR_ZIP_PROGRAM zip)
+if(NOT LWR_ZIP_PROGRAM)
+  message(STATUS "zip not found (Debian package zip): the FMUs' binaries are packed deflated")
+endif()
 include(${CMAKE_CURRENT_LIST_DIR}/LwrSundials.cmake)
 
 function(add_fmu)
@@ -124,9 +133,17 @@ function(add_fmu)
     COMMENT "Copying ${name} resources"
     VERBATIM)
 
-  # The .fmu: a zip of the folder's entries, made from inside it.
+  # The .fmu: a zip of the folder's entries, made from inside it (the binaries stored, see
+  # LWR_ZIP_PROGRAM above; -X leaves out the Unix owner and time extra fields).
+  if(LWR_ZIP_PROGRAM)
+    set(pack_commands
+      COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu_file}
+      COMMAND ${LWR_ZIP_PROGRAM} -q -X -r -n .so ${fmu_file} ${entries})
+  else()
+    set(pack_commands COMMAND ${CMAKE_COMMAND} -E tar cf ${fmu_file} --format=zip ${entries})
+  endif()
   add_custom_command(OUTPUT ${fmu_file}
-    COMMAND ${CMAKE_COMMAND} -E tar cf ${fmu_file} --format=zip ${entries}
+    ${pack_commands}
     WORKING_DIRECTORY ${dir}
     DEPENDS ${name}_fmu_binary ${xml} ${stamp}
     COMMENT "Packing ${name}.fmu"

@@ -1,10 +1,10 @@
 // Scenario arm_on_table: the arm falls onto the table and comes to rest on it.
 //
 // As shipped it runs adaptive: the master chooses the steps from the energy residual of the
-// seven link bonds (at most the 1 ms output interval), and the arm integrates the contact law
+// seven link bonds (at most the 2 ms output interval), and the arm integrates the contact law
 // along its steps from the ContactWorld's contact slots. Issue 13's figures are checked here
 // against a reference run of the same system at a fixed 1e-5 s step (the Gauss-Seidel
-// algorithm, rows at the same 1 ms):
+// algorithm, rows at the same 2 ms):
 // - the total energy (the arm's plus the contacts' elastic energy) never rises by more than
 //   10 mJ above its lowest value so far (with no torque nothing supplies power; the coupling is
 //   what could);
@@ -58,7 +58,7 @@ TEST(ArmOnTable, FallsOntoTheTableAndComesToRest) {
   const Result r = run_scenario("arm_on_table");
   const auto& t = r["time"];
   ASSERT_DOUBLE_EQ(t.back(), 5.0);
-  ASSERT_NEAR(t[1] - t[0], 1e-3, 1e-15);  // rows at the annotation's output interval
+  ASSERT_NEAR(t[1] - t[0], 2e-3, 1e-15);  // rows at the annotation's output interval
 
   // It falls freely first: no contact (no self-contact at the start pose either) until the
   // table is reached after about half a second.
@@ -97,7 +97,7 @@ TEST(ArmOnTable, FallsOntoTheTableAndComesToRest) {
 TEST(ArmOnTable, AgreesWithAFixedStepOf10Microseconds) {
   const Result adaptive = run_scenario("arm_on_table", "", "adaptive");
   const Result reference =
-      run_scenario("arm_on_table", "--algorithm gauss-seidel --step-size 1e-5 --output-interval 1e-3", "reference");
+      run_scenario("arm_on_table", "--algorithm gauss-seidel --step-size 1e-5 --output-interval 2e-3", "reference");
   ASSERT_EQ(adaptive.rows(), reference.rows());
   EXPECT_LE(largest_rise(reference), 10e-3);
   EXPECT_NEAR(deepest(adaptive), deepest(reference), 0.1 * deepest(reference));
