@@ -3,11 +3,12 @@
 #include <tinyxml2.h>
 
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
+#include <string_view>
 
 #include "master/error.hpp"
 
@@ -123,6 +124,30 @@ namespace {
 
 using tinyxml2::XMLElement;
 
+/// Calls f(word) for each word of `text` separated by XML whitespace (a ContactWorld lists
+/// 41,000 dependencies: a stream per list spent more than parsing the whole document).
+template <class F>
+void for_each_word(const std::string& text, F&& f) {
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && space(text[i])) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !space(text[i])) ++i;
+    if (i > start) f(std::string_view(text).substr(start, i - start));
+  }
+}
+
+/// A dependency index: decimal digits, an optional leading '+' (xs:unsignedInt allows it).
+std::optional<std::size_t> parse_index(std::string_view word) {
+  if (!word.empty() && word.front() == '+') word.remove_prefix(1);
+  if (word.empty() || word.front() < '0' || word.front() > '9') return std::nullopt;
+  std::size_t value = 0;
+  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (error != std::errc() || end != word.data() + word.size()) return std::nullopt;
+  return value;
+}
+
 class Reader {
  public:
   explicit Reader(std::string origin) : origin_(std::move(origin)) {}
@@ -199,27 +224,23 @@ class Reader {
     u.line = e->GetLineNum();
     u.index = unsigned_integer(e, "index", 1LL << 40);
     if (auto deps = attribute(e, "dependencies")) {
-      std::istringstream words(*deps);
       std::vector<std::size_t> indices;
-      std::string word;
-      while (words >> word) {
-        auto index = parse_integer(word);
-        if (!index || *index < 0) fail(e, "dependencies=\"" + *deps + "\" is not a list of indices");
-        indices.push_back(static_cast<std::size_t>(*index));
-      }
+      for_each_word(*deps, [&](std::string_view word) {
+        const auto index = parse_index(word);
+        if (!index) fail(e, "dependencies=\"" + *deps + "\" is not a list of indices");
+        indices.push_back(*index);
+      });
       u.dependencies = std::move(indices);
     }
     if (auto kinds = attribute(e, "dependenciesKind")) {
-      std::istringstream words(*kinds);
       std::vector<std::string> list;
-      std::string word;
-      while (words >> word) {
+      for_each_word(*kinds, [&](std::string_view word) {
         if (word != "dependent" && word != "constant" && word != "fixed" && word != "tunable" &&
             word != "discrete") {
-          fail(e, "dependenciesKind has the unknown word \"" + word + "\"");
+          fail(e, "dependenciesKind has the unknown word \"" + std::string(word) + "\"");
         }
-        list.push_back(word);
-      }
+        list.emplace_back(word);
+      });
       u.dependencies_kind = std::move(list);
     }
     return u;

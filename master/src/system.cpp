@@ -239,35 +239,44 @@ const std::vector<Feedthrough>& System::feedthroughs() const {
     fed.insert(c.target);
     taken.insert(c.source);
   }
-  std::set<VariableId> represented;
   std::vector<Feedthrough>& list = feedthroughs_;
   list.clear();
   std::vector<Feedthrough> unconnected;
   for (std::size_t k = 0; k < components_.size(); ++k) {
     const ModelDescription& md = components_[k].fmu->model_description();
-    auto id = [&](const ScalarVariable& v) {
-      return VariableId{k, value_type_of(v.type), v.value_reference};
-    };
-    auto add = [&](const ScalarVariable& input, const ScalarVariable& output) {
-      if (input.causality != Causality::input) return;
-      const VariableId in = id(input);
-      if (!fed.count(in)) return;
-      const VariableId out = id(output);
-      if (taken.count(out)) {
-        list.push_back({in, out});
-        represented.insert(in);
-      } else if (!represented.count(in)) {
-        unconnected.push_back({in, out});
-        represented.insert(in);
+    // Per variable of this component (by its index in the model description): its id, whether
+    // a connection feeds it or takes it, and whether an input has a feedthrough listed yet;
+    // looked up once here rather than in the sets for each of the pairs.
+    const std::size_t n = md.variables.size();
+    std::vector<VariableId> ids(n);
+    std::vector<char> is_fed(n), is_taken(n), represented(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const ScalarVariable& v = md.variables[i];
+      ids[i] = VariableId{k, value_type_of(v.type), v.value_reference};
+      is_fed[i] = v.causality == Causality::input && fed.count(ids[i]) > 0;
+      is_taken[i] = taken.count(ids[i]) > 0;
+    }
+    auto add = [&](std::size_t input, std::size_t output) {
+      if (!is_fed[input]) return;
+      if (is_taken[output]) {
+        list.push_back({ids[input], ids[output]});
+        represented[input] = 1;
+      } else if (!represented[input]) {
+        unconnected.push_back({ids[input], ids[output]});
+        represented[input] = 1;
       }
     };
     for (const auto& u : md.model_structure.outputs) {
-      const ScalarVariable& output = md.variables.at(u.index - 1);
+      const std::size_t output = u.index - 1;
+      (void)md.variables.at(output);  // an index out of range throws here, not below
       if (u.dependencies) {
-        for (std::size_t d : *u.dependencies) add(md.variables.at(d - 1), output);
+        for (std::size_t d : *u.dependencies) {
+          (void)md.variables.at(d - 1);
+          add(d - 1, output);
+        }
       } else {
         // No dependencies attribute: FMI 2.0 says the output may depend on every input.
-        for (const auto& input : md.variables) add(input, output);
+        for (std::size_t input = 0; input < n; ++input) add(input, output);
       }
     }
   }
