@@ -411,6 +411,13 @@ int simulate(System& system, const RunOptions& o, const std::string& name, std::
       result.message = e.what();
     }
   }
+  // The rows still waiting go out now, so that what stderr says below is what the file holds.
+  try {
+    observer.flush();
+  } catch (const Error& e) {
+    result.message = result.status == ExecutionStatus::completed ? e.what() : result.message + "; " + e.what();
+    result.status = ExecutionStatus::failed;
+  }
   if (result.rejected_steps > 0 && !settings.adaptive) {
     err << "lwr-cosim: " << result.rejected_steps
         << " step(s) were discarded by an FMU and retried in halves\n";
@@ -425,7 +432,7 @@ int simulate(System& system, const RunOptions& o, const std::string& name, std::
       observer.rows() == 0
           ? "no rows"
           : std::to_string(observer.rows()) + " rows, up to t=" +
-                number_text(result.last_recorded_time.value_or(settings.start_time)) + " s";
+                number_text(observer.last_time().value_or(settings.start_time)) + " s";
   if (result.status == ExecutionStatus::interrupted) {
     err << "lwr-cosim: " << result.message << "; '" << output << "' holds " << rows << "\n";
     return exit_interrupted;

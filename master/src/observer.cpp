@@ -79,7 +79,46 @@ CsvObserver::CsvObserver(const std::filesystem::path& file, std::vector<Observed
 }
 
 CsvObserver::~CsvObserver() {
-  if (file_ != nullptr) std::fclose(file_);
+  if (file_ == nullptr) return;
+  try {
+    flush();
+  } catch (const Error&) {
+    // A destructor cannot report it; whoever wanted to know called flush() first.
+  }
+  std::fclose(file_);
+}
+
+void CsvObserver::flush() {
+  if (pending_.empty()) return;
+  const std::size_t written = std::fwrite(pending_.data(), 1, pending_.size(), file_);
+  if (written == pending_.size() && std::fflush(file_) == 0) {
+    complete_bytes_ += pending_.size();
+    rows_ += pending_ends_.size();
+    last_time_ = pending_times_.back();
+  } else {
+    const int error = errno;
+    // A full disk or a file size limit lets part of the rows out: keep the rows that went out
+    // whole and cut off the rest again (a device cannot be cut), so that the file holds exactly
+    // rows() complete rows.
+    std::size_t whole = 0;
+    while (whole < pending_ends_.size() && pending_ends_[whole] <= written) ++whole;
+    if (whole > 0) {
+      complete_bytes_ += pending_ends_[whole - 1];
+      rows_ += whole;
+      last_time_ = pending_times_[whole - 1];
+    }
+    if (::ftruncate(::fileno(file_), static_cast<off_t>(complete_bytes_)) == 0) {
+      std::fseek(file_, static_cast<long>(complete_bytes_), SEEK_SET);
+    }
+    pending_.clear();
+    pending_ends_.clear();
+    pending_times_.clear();
+    throw Error("cannot write the output file '" + path_.string() + "': " + std::strerror(error));
+  }
+  pending_.clear();
+  pending_ends_.clear();
+  pending_times_.clear();
+  last_write_ = std::chrono::steady_clock::now();
 }
 
 void CsvObserver::write(const std::string& text) {
@@ -120,8 +159,13 @@ void CsvObserver::record(double time) {
     append_csv_number(line_, value);
   }
   line_.push_back('\n');
-  write(line_);
-  ++rows_;
+  pending_ += line_;
+  pending_ends_.push_back(pending_.size());
+  pending_times_.push_back(time);
+  if (pending_.size() >= (1u << 16) ||
+      std::chrono::steady_clock::now() - last_write_ >= std::chrono::milliseconds(100)) {
+    flush();
+  }
 }
 
 }  // namespace lwr::master

@@ -25,6 +25,18 @@ namespace lwr::hard_use {
 
 namespace fs = std::filesystem;
 
+/// Whether `path` holds at least `lines` lines, reading no further than that: a file that grows
+/// faster than it can be read whole (a result written at hundreds of MB/s) is never read to its end.
+inline bool has_lines(const fs::path& path, std::size_t lines) {
+  std::ifstream in(path, std::ios::binary);
+  std::size_t seen = 0;
+  char buffer[1 << 14];
+  while (seen < lines && in.read(buffer, sizeof buffer).gcount() > 0) {
+    seen += static_cast<std::size_t>(std::count(buffer, buffer + in.gcount(), '\n'));
+  }
+  return seen >= lines;
+}
+
 inline std::string read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
@@ -108,8 +120,7 @@ inline ChildResult run_child(const Scratch& scratch, const std::string& program,
     const fs::path watched = scratch.work() / options.watched;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     for (;;) {
-      const std::string text = read_file(watched);
-      if (static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) >= options.lines) break;
+      if (has_lines(watched, options.lines)) break;
       int status = 0;
       if (::waitpid(pid, &status, WNOHANG) == pid || std::chrono::steady_clock::now() > deadline) {
         // It ended (or hung) before the signal could be sent: report what it did.

@@ -3,8 +3,12 @@
 // observed variable under its quoted name ("instance.variable" in a system), numbers in the
 // shortest form that reads back as the same double, Booleans as 0 and 1. Each row is written as a
 // whole or not at all, so a run that fails keeps every row up to the failure, and only those.
+// Rows go out together, at 64 KB or a tenth of a second after the last write, whichever comes
+// first (a write per row cost 7 % of the default scenario's run); flush() writes what waits.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,9 +35,14 @@ class CsvObserver {
   CsvObserver(const CsvObserver&) = delete;
   CsvObserver& operator=(const CsvObserver&) = delete;
 
-  /// Reads every observed variable and writes the row for `time` [s].
+  /// Reads every observed variable and writes the row for `time` [s] (or keeps it for the next
+  /// write, see above). Throws Error when a write fails; the file then holds the rows before.
   void record(double time);
+  /// Writes the rows kept so far. Throws Error as record() does.
+  void flush();
+  /// The rows in the file, and the time of its last row.
   std::size_t rows() const { return rows_; }
+  std::optional<double> last_time() const { return last_time_; }
 
  private:
   void write(const std::string& text);
@@ -42,7 +51,13 @@ class CsvObserver {
   std::FILE* file_ = nullptr;
   std::vector<ObservedVariable> variables_;
   std::size_t rows_ = 0;
+  std::optional<double> last_time_;
   std::size_t complete_bytes_ = 0;  ///< the header and the rows written whole
+  // The rows not written yet: their text, where each ends in it, and their times.
+  std::string pending_;
+  std::vector<std::size_t> pending_ends_;
+  std::vector<double> pending_times_;
+  std::chrono::steady_clock::time_point last_write_ = std::chrono::steady_clock::now();
   // Variables grouped per slave and type, so that one row costs one call per group.
   struct Group {
     Slave* slave;
