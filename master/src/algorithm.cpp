@@ -10,48 +10,66 @@ namespace lwr::master {
 
 void check_connections(const std::vector<Connection>& connections,
                        const std::vector<Feedthrough>& feedthroughs, const VariableNamer& name_of) {
-  std::map<VariableId, const Connection*> source_of;
+  // The variables numbered in their sorted order: a ContactWorld's thousands of feedthroughs
+  // made the maps of the first version the largest part of a run's start.
+  std::vector<VariableId> nodes;
+  nodes.reserve(2 * (connections.size() + feedthroughs.size()));
+  for (const auto& c : connections) {
+    nodes.push_back(c.source);
+    nodes.push_back(c.target);
+  }
+  for (const auto& f : feedthroughs) {
+    nodes.push_back(f.input);
+    nodes.push_back(f.output);
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  const auto index_of = [&](const VariableId& v) {
+    return static_cast<std::size_t>(std::lower_bound(nodes.begin(), nodes.end(), v) - nodes.begin());
+  };
+
+  std::vector<const Connection*> source_of(nodes.size(), nullptr);
   for (const auto& c : connections) {
     if (c.source.type != c.target.type) {
       throw Error("cannot connect " + name_of(c.source) + " to " + name_of(c.target) +
                   ": their types differ");
     }
-    auto [it, inserted] = source_of.emplace(c.target, &c);
-    if (!inserted) {
-      throw Error("the input " + name_of(c.target) + " has two sources: " +
-                  name_of(it->second->source) + " and " + name_of(c.source));
+    const Connection*& first = source_of[index_of(c.target)];
+    if (first != nullptr) {
+      throw Error("the input " + name_of(c.target) + " has two sources: " + name_of(first->source) +
+                  " and " + name_of(c.source));
     }
+    first = &c;
   }
 
-  std::map<VariableId, std::vector<VariableId>> edges;
-  for (const auto& c : connections) edges[c.source].push_back(c.target);
-  for (const auto& f : feedthroughs) edges[f.input].push_back(f.output);
+  std::vector<std::vector<std::size_t>> edges(nodes.size());
+  for (const auto& c : connections) edges[index_of(c.source)].push_back(index_of(c.target));
+  for (const auto& f : feedthroughs) edges[index_of(f.input)].push_back(index_of(f.output));
 
   // Depth-first search; a grey node met again closes a cycle, which the path stack spells.
-  enum class Mark { white, grey, black };
-  std::map<VariableId, Mark> mark;
-  std::vector<VariableId> path;
-  std::function<void(const VariableId&)> visit = [&](const VariableId& node) {
+  enum class Mark : unsigned char { white, grey, black };
+  std::vector<Mark> mark(nodes.size(), Mark::white);
+  std::vector<std::size_t> path;
+  const auto visit = [&](const auto& self, std::size_t node) -> void {
     mark[node] = Mark::grey;
     path.push_back(node);
-    for (const auto& next : edges[node]) {
-      const Mark m = mark.count(next) ? mark[next] : Mark::white;
-      if (m == Mark::grey) {
+    for (const std::size_t next : edges[node]) {
+      if (mark[next] == Mark::grey) {
         auto start = std::find(path.begin(), path.end(), next);
         std::string loop;
-        for (auto it = start; it != path.end(); ++it) loop += name_of(*it) + " -> ";
-        loop += name_of(next);
+        for (auto it = start; it != path.end(); ++it) loop += name_of(nodes[*it]) + " -> ";
+        loop += name_of(nodes[next]);
         throw Error("algebraic loop: " + loop +
                     " (each output depends directly on the input before it); break it with a "
                     "variable that is not a direct feedthrough");
       }
-      if (m == Mark::white) visit(next);
+      if (mark[next] == Mark::white) self(self, next);
     }
     path.pop_back();
     mark[node] = Mark::black;
   };
-  for (const auto& [node, next] : edges) {
-    if (!mark.count(node)) visit(node);
+  for (std::size_t node = 0; node < nodes.size(); ++node) {
+    if (mark[node] == Mark::white && !edges[node].empty()) visit(visit, node);
   }
 }
 

@@ -102,8 +102,12 @@ void print_runs(const std::vector<Run>& runs, double stop_time) {
       std::snprintf(b, sizeof b, "%s%.4f", q.empty() ? "" : " ", x);
       q += b;
     }
-    std::printf("| %s | %s | %s | %g | %.3f | %.1f | %.2f | %.2f | %s |\n", r.who.c_str(), r.method.c_str(), r.contacts.c_str(),
-                1e3 * r.step, cpu, stop_time / cpu, 1e6 * cpu / r.steps, 1e3 * r.deepest, q.c_str());
+    // A varying step is shown as its mean over the run, marked so.
+    char step[48];
+    if (r.step > 0.0) std::snprintf(step, sizeof step, "%g", 1e3 * r.step);
+    else std::snprintf(step, sizeof step, "%.2f (adaptive, mean)", 1e3 * stop_time / static_cast<double>(r.steps));
+    std::printf("| %s | %s | %s | %s | %.3f | %.1f | %.2f | %.2f | %s |\n", r.who.c_str(), r.method.c_str(), r.contacts.c_str(),
+                step, cpu, stop_time / cpu, 1e6 * cpu / r.steps, 1e3 * r.deepest, q.c_str());
   }
 }
 
