@@ -1,6 +1,8 @@
 #include "master/algorithm.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <unordered_map>
 #include <map>
 #include <set>
 
@@ -10,23 +12,23 @@ namespace lwr::master {
 
 void check_connections(const std::vector<Connection>& connections,
                        const std::vector<Feedthrough>& feedthroughs, const VariableNamer& name_of) {
-  // The variables numbered in their sorted order: a ContactWorld's thousands of feedthroughs
-  // made the maps of the first version the largest part of a run's start.
+  // The variables numbered as they are met, through a hash of their id: a ContactWorld's tens
+  // of thousands of feedthroughs made the maps of the first version (and sorting them) the
+  // largest part of a run's start.
   std::vector<VariableId> nodes;
-  nodes.reserve(2 * (connections.size() + feedthroughs.size()));
-  for (const auto& c : connections) {
-    nodes.push_back(c.source);
-    nodes.push_back(c.target);
-  }
-  for (const auto& f : feedthroughs) {
-    nodes.push_back(f.input);
-    nodes.push_back(f.output);
-  }
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  std::unordered_map<std::uint64_t, std::size_t> numbers;
+  numbers.reserve(1024);
   const auto index_of = [&](const VariableId& v) {
-    return static_cast<std::size_t>(std::lower_bound(nodes.begin(), nodes.end(), v) - nodes.begin());
+    const std::uint64_t key = (static_cast<std::uint64_t>(v.slave) << 40) ^
+                              (static_cast<std::uint64_t>(v.type) << 32) ^ v.reference;
+    const auto [it, fresh] = numbers.try_emplace(key, nodes.size());
+    if (fresh) nodes.push_back(v);
+    return it->second;
   };
+  for (const auto& c : connections) {
+    index_of(c.source);
+    index_of(c.target);
+  }
 
   std::vector<const Connection*> source_of(nodes.size(), nullptr);
   for (const auto& c : connections) {
@@ -44,11 +46,19 @@ void check_connections(const std::vector<Connection>& connections,
 
   std::vector<std::vector<std::size_t>> edges(nodes.size());
   for (const auto& c : connections) edges[index_of(c.source)].push_back(index_of(c.target));
-  for (const auto& f : feedthroughs) edges[index_of(f.input)].push_back(index_of(f.output));
+  for (const auto& f : feedthroughs) {
+    const std::size_t from = index_of(f.input), to = index_of(f.output);
+    if (edges.size() < nodes.size()) edges.resize(nodes.size());
+    edges[from].push_back(to);
+  }
 
   // Depth-first search; a grey node met again closes a cycle, which the path stack spells.
   enum class Mark : unsigned char { white, grey, black };
   std::vector<Mark> mark(nodes.size(), Mark::white);
+  // Searched from the variables in their sorted order, so that a loop is named as before.
+  std::vector<std::size_t> starts(nodes.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) starts[i] = i;
+  std::sort(starts.begin(), starts.end(), [&](std::size_t a, std::size_t b) { return nodes[a] < nodes[b]; });
   std::vector<std::size_t> path;
   const auto visit = [&](const auto& self, std::size_t node) -> void {
     mark[node] = Mark::grey;
@@ -68,7 +78,7 @@ void check_connections(const std::vector<Connection>& connections,
     path.pop_back();
     mark[node] = Mark::black;
   };
-  for (std::size_t node = 0; node < nodes.size(); ++node) {
+  for (const std::size_t node : starts) {
     if (mark[node] == Mark::white && !edges[node].empty()) visit(visit, node);
   }
 }
