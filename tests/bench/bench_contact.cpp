@@ -17,7 +17,8 @@
 //    the lwr-cosim executable, CPU time of the child process (wait4), the penetration and joint
 //    angles read from its result CSV; and the in-process run through the master library
 //    (run_ours_in_process: the same system through the master library in this process, no
-//    result file, which prices the master and the CSV).
+//    result file, which prices the master and the CSV), timed once from loading the FMUs and
+//    once for the time loop alone, as MuJoCo's mj_step is timed without loading its model.
 // 2. the cost of contact per step at rest: MuJoCo's step resting on the table with contacts on
 //    and off, its collision detection (mj_collision) and its constraint stages (making them and
 //    solving them, each timed by calling it again and again on the state at rest);
@@ -340,12 +341,14 @@ double run_cosim(const Options& o, const std::string& csv, bool every_output = f
 /// master's share of the cost (lwr-cosim minus this) and the FMUs' alone. The same system,
 /// algorithm, steps and output interval as `lwr-cosim run`; at each output time only the
 /// deepest penetration is read, and the joint angles at the end. The FMUs are loaded once;
-/// each repeat instantiates them again (that is in the time, as it is in lwr-cosim's).
-std::optional<Run> run_ours_in_process(const Options& o) {
+/// each repeat instantiates them again (that is in the time, as it is in lwr-cosim's). Two
+/// rows: from loading to the stop time, and the time loop alone (execute(): initialisation
+/// and steps), which is what MuJoCo's row times of it.
+std::vector<Run> run_ours_in_process(const Options& o) {
   namespace m = lwr::master;
-  Run r;
+  Run r, loop;
   r.who = "ours, in process";
-  r.method = "the master library, no result file";
+  r.method = "the master library, no result file, from loading the FMUs";
   r.contacts = "Hunt-Crossley, k 1e8";
   const m::SystemStructure structure = m::read_system_structure(o.ssd);
   for (int repeat = 0; repeat < std::max(1, o.repeats / 2); ++repeat) {
@@ -393,9 +396,12 @@ std::optional<Run> run_ours_in_process(const Options& o) {
     } hooks;
     hooks.contact = system->components()[penetration.component].slave.get();
     hooks.penetration = penetration.variable->value_reference;
+    const double t_loop = thread_seconds();
     const m::ExecutionResult result = m::execute(algorithm, settings, hooks, &bonds);
     if (result.status != m::ExecutionStatus::completed) throw std::runtime_error("in process: " + result.message);
-    r.cpu_seconds.push_back(thread_seconds() - t0);
+    const double t_end = thread_seconds();
+    r.cpu_seconds.push_back(t_end - t0);
+    loop.cpu_seconds.push_back(t_end - t_loop);
     r.steps = static_cast<long>(result.steps);
     r.deepest = hooks.deepest;
     for (int j = 0; j < 7; ++j) {
@@ -404,7 +410,13 @@ std::optional<Run> run_ours_in_process(const Options& o) {
       arm->get_real(&vr, 1, &r.q_end[j]);
     }
   }
-  return r;
+  loop.who = r.who;
+  loop.method = "the master library, the time loop alone (the FMUs loaded)";
+  loop.contacts = r.contacts;
+  loop.steps = r.steps;
+  loop.deepest = r.deepest;
+  loop.q_end = r.q_end;
+  return {r, loop};
 }
 
 struct Ours {
@@ -501,7 +513,7 @@ int main(int argc, char** argv) {
     if (o.ours) {
       ours = run_ours(o);
       runs.push_back(ours->run);
-      if (std::optional<Run> in_process = run_ours_in_process(o)) runs.push_back(*in_process);
+      for (Run& in_process : run_ours_in_process(o)) runs.push_back(std::move(in_process));
     }
 #if LWR_HAVE_MUJOCO
     std::optional<RestingCost> resting;
