@@ -135,7 +135,15 @@ def _run(todo, files, config, digest, output, study, scheduler, workers, log, st
     cloudpickle.register_pickle_by_value(results_module)
     previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
 
+    # A signal raises Interrupted where the sweep waits, but not while a finished run is being
+    # recorded: there it is held until the record is in both the journal and the table, so
+    # that what the interrupted sweep reports as finished is what its journal holds.
+    held = {"recording": False, "signal": False}
+
     def stop(number, frame):
+        if held["recording"]:
+            held["signal"] = True
+            return
         raise Interrupted()
     for s in previous:
         signal.signal(s, stop)
@@ -220,8 +228,14 @@ def _run(todo, files, config, digest, output, study, scheduler, workers, log, st
                 if record["status"] == "interrupted":
                     record["status"] = "failed"
                     record["error"] += " (%d times)" % (MAX_REQUEUES + 1)
-                output.add(record)
-                progress.finished(record)
+                held["recording"] = True
+                try:
+                    output.add(record)
+                    progress.finished(record)
+                finally:
+                    held["recording"] = False
+                if held["signal"]:
+                    raise Interrupted()
                 if record["status"] == "failed":
                     progress.message("sweep: run %d failed (%s): %s" % (
                         index, ", ".join("%s=%s" % (n, v) for n, v in params), record["error"]))
