@@ -64,13 +64,15 @@ CsvObserver::CsvObserver(const std::filesystem::path& file, std::vector<Observed
   if (file_ == nullptr) {
     throw Error("cannot write the output file '" + file.string() + "': " + std::strerror(errno));
   }
-  // Unbuffered: each row goes out in one fwrite, and nothing of it waits in a buffer after a
-  // failed write (see write()).
+  // Unbuffered: the rows kept in pending_ go out in one fwrite, and nothing of them waits in a
+  // stdio buffer after a failed write (see fail_write()).
   std::setvbuf(file_, nullptr, _IONBF, 0);
   std::string header = "\"time\"";
   for (const auto& v : variables_) header += "," + quote_csv(v.column);
+  header += "\n";
   try {
-    write(header + "\n");
+    if (write(header) != header.size()) fail_write(errno);
+    complete_bytes_ = header.size();
   } catch (const Error&) {
     std::fclose(file_);
     file_ = nullptr;
@@ -90,48 +92,38 @@ CsvObserver::~CsvObserver() {
 
 void CsvObserver::flush() {
   if (pending_.empty()) return;
-  const std::size_t written = std::fwrite(pending_.data(), 1, pending_.size(), file_);
-  if (written == pending_.size() && std::fflush(file_) == 0) {
-    complete_bytes_ += pending_.size();
-    rows_ += pending_ends_.size();
-    last_time_ = pending_times_.back();
-  } else {
-    const int error = errno;
-    // A full disk or a file size limit lets part of the rows out: keep the rows that went out
-    // whole and cut off the rest again (a device cannot be cut), so that the file holds exactly
-    // rows() complete rows.
-    std::size_t whole = 0;
-    while (whole < pending_ends_.size() && pending_ends_[whole] <= written) ++whole;
-    if (whole > 0) {
-      complete_bytes_ += pending_ends_[whole - 1];
-      rows_ += whole;
-      last_time_ = pending_times_[whole - 1];
-    }
-    if (::ftruncate(::fileno(file_), static_cast<off_t>(complete_bytes_)) == 0) {
-      std::fseek(file_, static_cast<long>(complete_bytes_), SEEK_SET);
-    }
-    pending_.clear();
-    pending_ends_.clear();
-    pending_times_.clear();
-    throw Error("cannot write the output file '" + path_.string() + "': " + std::strerror(error));
+  const std::size_t written = write(pending_);
+  const int error = errno;
+  // A full disk or a file size limit may let only part of the rows out: those that went out
+  // whole count, the rest is cut off again by fail_write().
+  std::size_t whole = 0;
+  while (whole < pending_ends_.size() && pending_ends_[whole] <= written) ++whole;
+  if (whole > 0) {
+    complete_bytes_ += pending_ends_[whole - 1];
+    rows_ += whole;
+    last_time_ = pending_times_[whole - 1];
   }
+  const bool complete = whole == pending_ends_.size();
   pending_.clear();
   pending_ends_.clear();
   pending_times_.clear();
+  if (!complete) fail_write(error);
   last_write_ = std::chrono::steady_clock::now();
 }
 
-void CsvObserver::write(const std::string& text) {
-  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0) {
-    const int error = errno;
-    // A full disk or a file size limit lets part of the row out: cut it off again, so that the
-    // file holds exactly the rows() complete rows the run reports (a device cannot be cut).
-    if (::ftruncate(::fileno(file_), static_cast<off_t>(complete_bytes_)) == 0) {
-      std::fseek(file_, static_cast<long>(complete_bytes_), SEEK_SET);
-    }
-    throw Error("cannot write the output file '" + path_.string() + "': " + std::strerror(error));
+std::size_t CsvObserver::write(const std::string& text) {
+  const std::size_t written = std::fwrite(text.data(), 1, text.size(), file_);
+  if (written == text.size() && std::fflush(file_) != 0) return 0;
+  return written;
+}
+
+void CsvObserver::fail_write(int error) {
+  // The file is to hold exactly the rows() complete rows the run reports: what a failed write
+  // let out of a row is cut off again (a device cannot be cut).
+  if (::ftruncate(::fileno(file_), static_cast<off_t>(complete_bytes_)) == 0) {
+    std::fseek(file_, static_cast<long>(complete_bytes_), SEEK_SET);
   }
-  complete_bytes_ += text.size();
+  throw Error("cannot write the output file '" + path_.string() + "': " + std::strerror(error));
 }
 
 void CsvObserver::record(double time) {

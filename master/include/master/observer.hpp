@@ -45,7 +45,11 @@ class CsvObserver {
   std::optional<double> last_time() const { return last_time_; }
 
  private:
-  void write(const std::string& text);
+  /// Writes `text` at the file's end; returns how much went out (all, unless a write failed:
+  /// errno says why).
+  std::size_t write(const std::string& text);
+  /// After a failed write: cuts the file back to its complete rows and throws Error(`error`).
+  [[noreturn]] void fail_write(int error);
 
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
