@@ -155,7 +155,8 @@ void ArmDynamics::point_jacobian(const physics::MatrixX& J_link, const physics::
   J_point_.noalias() = J_link.bottomRows(3) - physics::skew(r_C) * J_link.topRows(3);
 }
 
-void ArmDynamics::add_slot_jacobian() {
+template <typename Visit>
+void ArmDynamics::for_each_pressing_slot(Visit&& visit) {
   const int n = chain_.dof();
   for (int k = 0; k < n; ++k) {
     const physics::Pose& X = X_C_[k];
@@ -164,22 +165,40 @@ void ArmDynamics::add_slot_jacobian() {
       const contact::SlotContact& c = contacts_[k][m];
       if (!s.active() || c.force.normal_force <= 0.0) continue;
       point_jacobian(link_jacobian(k), s.point_C);
-      const physics::Vec3 n_C = X.R.transpose() * s.normal_W;
-      a_.noalias() = J_point_.transpose() * n_C;  // d depth / d q = -a
-      K_.noalias() += c.normal_stiffness * (a_ * a_.transpose());
-      D_.noalias() += c.normal_damping * (a_ * a_.transpose());
-      // Friction as a damper in the tangent plane, J^T (I - n n^T) J = J^T J - a a^T across
-      // the sliding direction e, and along it (b = J^T e) with its own slope.
-      D_.noalias() += c.friction_damping_across * (J_point_.transpose() * J_point_);
-      D_.noalias() -= c.friction_damping_across * (a_ * a_.transpose());
-      if (!c.sliding_direction_W.isZero(0.0)) {
-        b_.noalias() = J_point_.transpose() * (X.R.transpose() * c.sliding_direction_W);
-        D_.noalias() += (c.friction_damping_along - c.friction_damping_across) * (b_ * b_.transpose());
-      }
-      has_stiffness_ = true;
+      visit(c, X, physics::Vec3(X.R.transpose() * s.normal_W));
     }
   }
 }
+
+void ArmDynamics::add_slot_jacobian() {
+  for_each_pressing_slot([this](const contact::SlotContact& c, const physics::Pose& X, const physics::Vec3& n_C) {
+    a_.noalias() = J_point_.transpose() * n_C;  // d depth / d q = -a
+    K_.noalias() += c.normal_stiffness * (a_ * a_.transpose());
+    D_.noalias() += c.normal_damping * (a_ * a_.transpose());
+    // Friction as a damper in the tangent plane, J^T (I - n n^T) J = J^T J - a a^T across
+    // the sliding direction e, and along it (b = J^T e) with its own slope.
+    D_.noalias() += c.friction_damping_across * (J_point_.transpose() * J_point_);
+    D_.noalias() -= c.friction_damping_across * (a_ * a_.transpose());
+    if (!c.sliding_direction_W.isZero(0.0)) {
+      b_.noalias() = J_point_.transpose() * (X.R.transpose() * c.sliding_direction_W);
+      D_.noalias() += (c.friction_damping_along - c.friction_damping_across) * (b_ * b_.transpose());
+    }
+    has_stiffness_ = true;
+  });
+}
+
+namespace {
+
+// A joint's damping as the W-method's Jacobian and its stiffness estimate take it: the
+// friction's slope at qd, and the wall's damper wherever the joint is beyond its limit (the
+// damper acts only while the joint moves into the wall, but at rest in a wall qd changes sign
+// from stage to stage; a W-method needs only an approximation, and the stiff mode is then
+// always in it).
+double stiff_damping(const physics::Joint& joint, double q, double qd) {
+  return joint.friction.damping(qd) + (joint.limit.engaged(q) ? joint.limit.damping : 0.0);
+}
+
+}  // namespace
 
 int ArmDynamics::set_jacobian_point(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
   const int n = chain_.dof();
@@ -192,11 +211,8 @@ int ArmDynamics::set_jacobian_point(double t, const Eigen::Ref<const Eigen::Vect
   for (int j = 0; j < n; ++j) {
     const physics::Joint& joint = chain_.joints[j];
     const double q = x[j], qd = x[n + j];
-    // The wall's damper acts only while the joint moves into the wall, but at rest in a wall
-    // qd changes sign from stage to stage: W keeps the damper on beyond the limit either way
-    // (a W-method needs only an approximation, and the stiff mode is then always in it).
     const bool in_wall = joint.limit.engaged(q);
-    D_(j, j) = joint.friction.damping(qd) + (in_wall ? joint.limit.damping : 0.0);
+    D_(j, j) = stiff_damping(joint, q, qd);
     K_(j, j) = in_wall ? joint.limit.stiffness : 0.0;
     has_stiffness_ = has_stiffness_ || in_wall;
   }
@@ -215,7 +231,7 @@ double ArmDynamics::stiff_rate(double t, const Eigen::Ref<const Eigen::VectorXd>
     const physics::Joint& joint = chain_.joints[j];
     const double q = x[j], qd = x[n + j];
     const bool in_wall = joint.limit.engaged(q);
-    const double damping = joint.friction.damping(qd) + (in_wall ? joint.limit.damping : 0.0);
+    const double damping = stiff_damping(joint, q, qd);
     const double inverse_inertia = ws_.D_inverse[j];  // 1 / D_j at x
     double rate = damping * inverse_inertia;
     if (in_wall) rate = std::max(rate, std::sqrt(joint.limit.stiffness * inverse_inertia));
@@ -225,25 +241,17 @@ double ArmDynamics::stiff_rate(double t, const Eigen::Ref<const Eigen::VectorXd>
   // A contact on the joints' articulated inertias: its inverse mass along a direction u of the
   // point taken as sum_j (J_j . u)^2 / D_j.
   evaluate_slots(t, x);
-  for (int k = 0; k < n; ++k) {
-    const physics::Pose& X = X_C_[k];
-    for (int m = 0; m < contact::kContactSlots; ++m) {
-      const contact::ContactSlot& s = slots[k][m];
-      const contact::SlotContact& c = contacts_[k][m];
-      if (!s.active() || c.force.normal_force <= 0.0) continue;
-      point_jacobian(link_jacobian(k), s.point_C);
-      const physics::Vec3 n_C = X.R.transpose() * s.normal_W;
-      double normal_inverse_mass = 0.0, tangent_inverse_mass = 0.0;
-      for (int j = 0; j < n; ++j) {
-        const double along = J_point_.col(j).dot(n_C);
-        normal_inverse_mass += along * along * ws_.D_inverse[j];
-        tangent_inverse_mass += (J_point_.col(j).squaredNorm() - along * along) * ws_.D_inverse[j];
-      }
-      fastest = std::max({fastest, std::sqrt(std::max(0.0, c.normal_stiffness) * normal_inverse_mass),
-                          c.normal_damping * normal_inverse_mass,
-                          std::max(c.friction_damping_along, c.friction_damping_across) * tangent_inverse_mass});
+  for_each_pressing_slot([&](const contact::SlotContact& c, const physics::Pose&, const physics::Vec3& n_C) {
+    double normal_inverse_mass = 0.0, tangent_inverse_mass = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double along = J_point_.col(j).dot(n_C);
+      normal_inverse_mass += along * along * ws_.D_inverse[j];
+      tangent_inverse_mass += (J_point_.col(j).squaredNorm() - along * along) * ws_.D_inverse[j];
     }
-  }
+    fastest = std::max({fastest, std::sqrt(std::max(0.0, c.normal_stiffness) * normal_inverse_mass),
+                        c.normal_damping * normal_inverse_mass,
+                        std::max(c.friction_damping_along, c.friction_damping_across) * tangent_inverse_mass});
+  });
   return fastest;
 }
 
@@ -298,7 +306,7 @@ double ArmDynamics::fastest_joint_rate(double t, const Eigen::Ref<const Eigen::V
   for (int j = 0; j < n; ++j) {
     const physics::Joint& J = chain_.joints[j];
     const double q = x[j];
-    const bool in_wall = J.limit.enabled && (q > J.limit.upper || q < J.limit.lower);
+    const bool in_wall = J.limit.engaged(q);
     double damping = J.friction.max_damping();
     double stiffness = 0.0;
     if (in_wall) {

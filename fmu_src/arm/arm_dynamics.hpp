@@ -140,6 +140,10 @@ class ArmDynamics final : public integrator::OdeSystem {
   physics::VectorX a_, b_;
   /// J_point_ for the point r_C (in C) of the link whose Jacobian is J_link.
   void point_jacobian(const physics::MatrixX& J_link, const physics::Vec3& r_C);
+  /// For every slot of the last evaluate_slots() that presses (an active slot with a positive
+  /// normal force): J_point_ at its point, then visit(contact, normal n_C in the link's C).
+  template <typename Visit>
+  void for_each_pressing_slot(Visit&& visit);
 
   // The approximate Jacobian at the step's start and its factorisation.
   physics::MatrixX M_, D_, K_, A_;
