@@ -180,6 +180,18 @@ def errors_by_speed(models, samples, edges):
     return out, counts
 
 
+def write_result(path, result):
+    """The result JSON at `path` (one space of indent, a final newline); a file that cannot be
+    written ends the run with its reason."""
+    try:
+        with open(path, "w") as f:
+            json.dump(result, f, indent=1)
+            f.write("\n")
+    except OSError as e:
+        paths.fail(f"{path}: {e.strerror}")
+    print(f"wrote {path}")
+
+
 def rounded(x, digits=6):
     return [None if not np.isfinite(v) else round(float(v), digits) for v in np.ravel(x)]
 
@@ -290,13 +302,7 @@ def check_only(args, argv, chain, parts):
               "joints": [j.name for j in chain.joints],
               "provenance": provenance(args, argv, parts)}
     if args.output:
-        try:
-            with open(args.output, "w") as f:
-                json.dump(result, f, indent=1)
-                f.write("\n")
-        except OSError as e:
-            paths.fail(f"{args.output}: {e.strerror}")
-        print(f"wrote {args.output}")
+        write_result(args.output, result)
     return 0
 
 
@@ -431,13 +437,7 @@ def main(argv=None):
         result["robot_description"] = paths.shown_path(args.urdf_output)
         print(f"wrote {args.urdf_output}")
     if args.output:
-        try:
-            with open(args.output, "w") as f:
-                json.dump(result, f, indent=1)
-                f.write("\n")
-        except OSError as e:
-            paths.fail(f"{args.output}: {e.strerror}")
-        print(f"wrote {args.output}")
+        write_result(args.output, result)
     if args.plot_dir:
         os.makedirs(args.plot_dir, exist_ok=True)
         written = plots.identification_figures(chain, models, parts, shipped, by_speed, counts, edges, args.plot_dir)

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from .robot import GRAVITY_W, rotation_about
+from .robot import GRAVITY_W, link_motions
 
 PARAMETERS_PER_BODY = 10
 PARAMETER_NAMES = ("m", "mcx", "mcy", "mcz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz")
@@ -58,26 +58,9 @@ def _inertia_times(v):
 
 def regressor(chain, q, qd, qdd, gravity=GRAVITY_W):
     """Y with tau = Y phi: shape (n, dof, 10 dof) for n samples of q, qd, qdd (shape (n, dof))."""
-    q, qd, qdd = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (q, qd, qdd))
-    n, dof = q.shape
-    if dof != chain.dof or qd.shape != q.shape or qdd.shape != q.shape:
-        raise ValueError(f"regressor: expected ({n}, {chain.dof}) arrays, got {q.shape}, {qd.shape}, {qdd.shape}")
-    cross = np.cross
-    w = np.zeros((n, 3))
-    wd = np.zeros((n, 3))
-    a = np.tile(-np.asarray(gravity, dtype=float), (n, 1))  # gravity as an upward acceleration of the base
     rotations, wrench_regressors = [], []
-    for i, joint in enumerate(chain.joints):
-        R = joint.R_parent_joint @ rotation_about(joint.axis, q[:, i])
-        p = joint.p_parent_joint
-        a_parent = a + cross(wd, p) + cross(w, cross(w, p))
-        Rt = np.transpose(R, (0, 2, 1))
-        w_in = np.einsum("nij,nj->ni", Rt, w)
-        wd_in = np.einsum("nij,nj->ni", Rt, wd)
-        a = np.einsum("nij,nj->ni", Rt, a_parent)
-        s = joint.axis[None, :]
-        w = w_in + s * qd[:, i:i + 1]
-        wd = wd_in + s * qdd[:, i:i + 1] + cross(w_in, s * qd[:, i:i + 1])
+    for R, w, wd, a in link_motions(chain, q, qd, qdd, gravity, "regressor"):
+        n = w.shape[0]
         # The wrench about the link origin, (moment; force), as a (6, 10) matrix times phi_i:
         #   force  = m a + wd x h + w x (w x h)
         #   moment = I wd + w x (I w) + h x a
@@ -88,6 +71,7 @@ def regressor(chain, q, qd, qdd, gravity=GRAVITY_W):
         A[:, :3, 4:10] = _inertia_times(wd) + _skew(w) @ _inertia_times(w)
         wrench_regressors.append(A)
         rotations.append(R)
+    dof = chain.dof
     Y = np.zeros((n, dof, PARAMETERS_PER_BODY * dof))
     for i in range(dof):
         # Body i's wrench, carried down joint by joint into each frame j <= i: tau_j = axis_j . moment.

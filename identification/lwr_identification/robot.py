@@ -222,23 +222,21 @@ def rotation_about(axis, q):
     return np.eye(3) + s * K + (1.0 - c) * (K @ K)
 
 
-def rnea(chain, q, qd, qdd, gravity=GRAVITY_W):
-    """Inverse dynamics tau = M(q) qdd + C(q, qd) qd + g(q) [N m], per sample.
-    q, qd, qdd: shape (n, dof) [rad, rad/s, rad/s^2]; gravity [m/s^2] in the world frame.
-    Friction is not included (see friction.py)."""
+def link_motions(chain, q, qd, qdd, gravity=GRAVITY_W, who="rnea"):
+    """The forward pass of the Newton-Euler recursion, shared by rnea() and the regressor: for
+    each joint i, (R_{parent, i}, w, wd, a), each quantity in link i's frame, per sample: angular
+    velocity w, angular acceleration wd, linear acceleration a of the frame origin (gravity as an
+    upward acceleration of the base, so that it needs no separate term). q, qd, qdd: shape
+    (n, dof); `who` names the caller in the error for arrays of the wrong shape."""
     q, qd, qdd = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (q, qd, qdd))
     n, dof = q.shape
     if dof != chain.dof or qd.shape != q.shape or qdd.shape != q.shape:
-        raise ValueError(f"rnea: expected ({n}, {chain.dof}) arrays, got {q.shape}, {qd.shape}, {qdd.shape}")
+        raise ValueError(f"{who}: expected ({n}, {chain.dof}) arrays, got {q.shape}, {qd.shape}, {qdd.shape}")
     cross = np.cross
-    # Forward pass, each quantity in body i's link frame: angular velocity w, angular
-    # acceleration wd, linear acceleration a of the frame origin (gravity as an upward
-    # acceleration of the base, so that it needs no separate term).
     w = np.zeros((n, 3))
     wd = np.zeros((n, 3))
     a = np.tile(-np.asarray(gravity, dtype=float), (n, 1))
-    R_list, F_list, N_list = [], [], []
-    for i, (joint, body) in enumerate(zip(chain.joints, chain.bodies)):
+    for i, joint in enumerate(chain.joints):
         R = joint.R_parent_joint @ rotation_about(joint.axis, q[:, i])  # R_{parent, i}, (n, 3, 3)
         p = joint.p_parent_joint
         # a of the new origin, still in parent axes, then everything into body i's axes.
@@ -250,6 +248,16 @@ def rnea(chain, q, qd, qdd, gravity=GRAVITY_W):
         s = joint.axis[None, :]
         w = w_in + s * qd[:, i:i + 1]
         wd = wd_in + s * qdd[:, i:i + 1] + cross(w_in, s * qd[:, i:i + 1])
+        yield R, w, wd, a
+
+
+def rnea(chain, q, qd, qdd, gravity=GRAVITY_W):
+    """Inverse dynamics tau = M(q) qdd + C(q, qd) qd + g(q) [N m], per sample.
+    q, qd, qdd: shape (n, dof) [rad, rad/s, rad/s^2]; gravity [m/s^2] in the world frame.
+    Friction is not included (see friction.py)."""
+    cross = np.cross
+    R_list, F_list, N_list = [], [], []
+    for body, (R, w, wd, a) in zip(chain.bodies, link_motions(chain, q, qd, qdd, gravity, "rnea")):
         c = body.com
         a_com = a + cross(wd, c) + cross(w, cross(w, c))
         I = body.inertia_com
@@ -257,6 +265,7 @@ def rnea(chain, q, qd, qdd, gravity=GRAVITY_W):
         N_list.append(wd @ I.T + cross(w, w @ I.T))
         R_list.append(R)
     # Backward pass: the wrench f, nn that body i receives through joint i, about its origin.
+    n, dof = F_list[0].shape[0], chain.dof
     tau = np.zeros((n, dof))
     f_child = np.zeros((n, 3))
     n_child = np.zeros((n, 3))
