@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <unordered_map>
-#include <map>
 #include <set>
 
 #include "master/error.hpp"
@@ -29,6 +28,10 @@ void check_connections(const std::vector<Connection>& connections,
     index_of(c.source);
     index_of(c.target);
   }
+  for (const auto& f : feedthroughs) {
+    index_of(f.input);
+    index_of(f.output);
+  }
 
   std::vector<const Connection*> source_of(nodes.size(), nullptr);
   for (const auto& c : connections) {
@@ -46,11 +49,7 @@ void check_connections(const std::vector<Connection>& connections,
 
   std::vector<std::vector<std::size_t>> edges(nodes.size());
   for (const auto& c : connections) edges[index_of(c.source)].push_back(index_of(c.target));
-  for (const auto& f : feedthroughs) {
-    const std::size_t from = index_of(f.input), to = index_of(f.output);
-    if (edges.size() < nodes.size()) edges.resize(nodes.size());
-    edges[from].push_back(to);
-  }
+  for (const auto& f : feedthroughs) edges[index_of(f.input)].push_back(index_of(f.output));
 
   // Depth-first search; a grey node met again closes a cycle, which the path stack spells.
   enum class Mark : unsigned char { white, grey, black };
