@@ -15,4 +15,4 @@ add_fmu(NAME LwrArm
   RESOURCES ${PROJECT_SOURCE_DIR}/resources/kuka_lwr4plus.urdf
             ${PROJECT_SOURCE_DIR}/resources/identified)
 target_compile_definitions(LwrArm_model PRIVATE LWR_ARM_JOINTS=${LWR_ARM_JOINTS})
-target_compile_options(LwrArm_model PRIVATE -Wall -Wextra)
+target_compile_options(LwrArm_model PRIVATE -O3 -Wall -Wextra)

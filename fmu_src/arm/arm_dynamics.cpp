@@ -13,7 +13,6 @@ ArmDynamics::ArmDynamics(physics::SerialChain chain)
       chain_(std::move(chain)),
       ws_(chain_),
       tau_total_(chain_.dof()),
-      qdd_(chain_.dof()),
       xdot_(2 * chain_.dof()),
       M_(chain_.dof(), chain_.dof()),
       D_(physics::MatrixX::Zero(chain_.dof(), chain_.dof())),
@@ -290,11 +289,12 @@ int ArmDynamics::derivatives(double t, const Eigen::Ref<const Eigen::VectorXd>& 
   const auto q = x.head(n);
   const auto qd = x.tail(n);
   const physics::Wrench* f_ext = slots_active_ ? applied_wrenches(t, x).data() : wrenches.data();
-  physics::passive_torques(chain_, q, qd, tau_total_);
-  tau_total_ += tau;
-  physics::aba(chain_, ws_, q, qd, tau_total_, f_ext, qdd_);
+  // The joints' own torques (friction, walls) and the held ones, without the energy
+  // bookkeeping of passive_torques(), which the right-hand side never reads.
+  const physics::Joint* joints = chain_.joints.data();
+  for (int j = 0; j < n; ++j) tau_total_[j] = joints[j].passive_torque(q[j], qd[j]) + tau[j];
+  physics::aba(chain_, ws_, q, qd, tau_total_, f_ext, xdot.tail(n));
   xdot.head(n) = qd;
-  xdot.tail(n) = qdd_;
   return 0;
 }
 

@@ -111,7 +111,6 @@ class ArmDynamics final : public integrator::OdeSystem {
   physics::SerialChain chain_;
   physics::Workspace ws_;
   physics::VectorX tau_total_;
-  physics::VectorX qdd_;
   Eigen::VectorXd xdot_;  ///< scratch of fastest_joint_rate()
 
   /// Forward kinematics at x and the slots' contacts at (t, x): contacts_, slot_wrench_ and

@@ -15,6 +15,7 @@
 //   parameters 1001.. (friction, limit walls, gravity, payload, solver, robot description)
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <sstream>
 
@@ -344,6 +345,11 @@ class ArmModel final : public fmu::Model {
 
   void compute_output_groups(std::uint32_t groups) override {
     if (!dynamics_) return;  // before initialisation there is no robot yet: outputs keep their start
+    // The joint state is a copy of the integrator's; the other groups use parameters and inputs.
+    if (started_ && groups == (1u << kStateGroup)) {
+      write_outputs(integrator_->time(), integrator_->state(), groups);
+      return;
+    }
     apply_parameters();
     if (started_) {
       write_outputs(integrator_->time(), integrator_->state(), groups);
@@ -502,6 +508,7 @@ class ArmModel final : public fmu::Model {
       last.X_body_com.p = last.inertia.com();
     }
     dynamics_ = std::make_unique<ArmDynamics>(std::move(chain));
+    slots_copied_ = {};  // a new dynamics' slots are empty
     loaded_description_ = path;
     payload_loaded_ = payload_key();
     integrator_.reset();
@@ -529,6 +536,11 @@ class ArmModel final : public fmu::Model {
       dynamics_->tau[j] = v.tau[j];
       dynamics_->wrenches[j].moment = physics::Vec3(v.link_moment[j][0], v.link_moment[j][1], v.link_moment[j][2]);
       dynamics_->wrenches[j].force = physics::Vec3(v.link_force[j][0], v.link_force[j][1], v.link_force[j][2]);
+      // A link whose slot inputs are empty, as they were at the last copy, has nothing to copy
+      // (the slots are 60 numbers a link, most of apply_parameters() otherwise).
+      const bool in_use = slot_inputs_in_use(j);
+      if (!in_use && !slots_copied_[j]) continue;
+      slots_copied_[j] = in_use;
       for (int m = 0; m < kSlots; ++m) {
         contact::ContactSlot& slot = dynamics_->slots[j][m];
         slot.depth = v.slot_depth[j][m];
@@ -540,6 +552,17 @@ class ArmModel final : public fmu::Model {
     }
     dynamics_->law = contact::ContactLaw{v.law[0], v.law[1], v.law[2], v.law[3], v.law[4]};
     chain.gravity = physics::Vec3(v.gravity[0], v.gravity[1], v.gravity[2]);
+  }
+
+  /// Whether an input slot of link j has a normal (an empty slot has zero): the 18 components
+  /// as bits, one test.
+  bool slot_inputs_in_use(int j) const {
+    constexpr int kComponents = 3 * kSlots;
+    std::uint64_t bits[kComponents];
+    std::memcpy(bits, values_.slot_normal[j], sizeof bits);
+    std::uint64_t any = 0;
+    for (std::uint64_t b : bits) any |= b << 1;  // << 1: -0.0 counts as zero
+    return any != 0;
   }
 
   void write_outputs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, std::uint32_t groups) {
@@ -598,6 +621,9 @@ class ArmModel final : public fmu::Model {
   double last_step_ = 0.0;  ///< communication step of the running do_step [s]
   bool started_ = false;
   std::unique_ptr<ArmDynamics> dynamics_;
+  /// Per link, whether apply_parameters() last copied slots in use into the dynamics (else the
+  /// dynamics' slots of the link are empty and need no copy while the inputs stay empty).
+  std::array<bool, kJoints> slots_copied_{};
   std::string loaded_description_;
   std::array<double, 4> payload_loaded_{};
   std::unique_ptr<integrator::Integrator> integrator_;

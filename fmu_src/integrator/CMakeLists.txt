@@ -38,7 +38,7 @@ target_include_directories(lwr_integrator
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(lwr_integrator PUBLIC cxx_std_17)
-target_compile_options(lwr_integrator PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(lwr_integrator PRIVATE -O3 -Wall -Wextra -Wpedantic)
 # Hidden by default so that an FMU exporting only fmi2* needs nothing more of this library.
 set_target_properties(lwr_integrator PROPERTIES
   CXX_VISIBILITY_PRESET hidden

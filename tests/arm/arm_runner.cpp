@@ -79,7 +79,13 @@ Trajectory run(const TorqueProfile& torque, const RunSettings& s, int record_eve
     qd_vr.push_back(md.vr(indexed("qd", j)));
   }
   const fmi2ValueReference rhs_vr = md.vr("rhs_evaluations");
+  const long steps = std::lround(s.stop / s.step);
   Trajectory out;
+  // The record grows without reallocating: its copies are the harness's cost, not the FMU's.
+  const std::size_t rows = static_cast<std::size_t>(steps / record_every + 2);
+  out.t.reserve(rows);
+  out.q.reserve(rows);
+  out.qd.reserve(rows);
   auto record = [&](double t) {
     JointVector q{}, qd{};
     arm.fmu().fmi2GetReal(arm.component(), q_vr.data(), kJoints, q.data());
@@ -89,7 +95,6 @@ Trajectory run(const TorqueProfile& torque, const RunSettings& s, int record_eve
     out.qd.push_back(qd);
   };
   record(0.0);
-  const long steps = std::lround(s.stop / s.step);
   for (long n = 0; n < steps; ++n) {
     const double t = n * s.step;  // t_n = n h, never accumulated
     const JointVector tau = torque(t);

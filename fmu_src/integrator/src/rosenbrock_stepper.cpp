@@ -189,6 +189,7 @@ class RosenbrockStepper final : public Stepper {
     // f(t, x) is the first stage of every step from (t, x), the rejected ones included.
     if (int status = rhs_.derivatives(t, x.data(), f0_.data())) return fail(outcome, status, message, t);
     double rate = switching_ ? rhs_.stiff_rate(t, x.data()) : -1.0;
+    estimate_stage_rate_ = rate < 0.0;
     double h = step_hint > 0.0 ? step_hint : initial_step(t, t_out, x, message);
     if (h <= 0.0) return fail(outcome, 1, message, t);
     if (max_step_ > 0.0) h = std::min(h, max_step_);
@@ -278,6 +279,7 @@ class RosenbrockStepper final : public Stepper {
         if (t < t_out) {
           if (int s = rhs_.derivatives(t, x.data(), f0_.data())) return fail(outcome, s, message, t);
           if (switching_) rate = rhs_.stiff_rate(t, x.data());
+          estimate_stage_rate_ = rate < 0.0;
         }
         continue;
       }
@@ -358,27 +360,38 @@ class RosenbrockStepper final : public Stepper {
   }
 
   /// One Cash-Karp step of h from (t, x) into x_new_ and error_; 0, > 0 or < 0 as step().
+  ///
+  /// Each combination of stages is one expression, one pass over the state (Eigen adds its
+  /// terms left to right: the same sums, bit for bit, as one vector operation per term).
   int explicit_step(double t, double h, const Eigen::Ref<const Eigen::VectorXd>& x) {
     const ExplicitTableau& T = explicit_;
+    const auto& k = k_;
+    auto c = [&](int i, int j) { return h * T.a[i][j]; };
     k_[0] = f0_;
     for (int i = 1; i < ExplicitTableau::kStages; ++i) {
-      stage_ = x;
-      for (int j = 0; j < i; ++j)
-        if (T.a[i][j] != 0.0) stage_ += (h * T.a[i][j]) * k_[j];
+      switch (i) {
+        case 1: stage_ = x + c(1, 0) * k[0]; break;
+        case 2: stage_ = x + c(2, 0) * k[0] + c(2, 1) * k[1]; break;
+        case 3: stage_ = x + c(3, 0) * k[0] + c(3, 1) * k[1] + c(3, 2) * k[2]; break;
+        case 4: stage_ = x + c(4, 0) * k[0] + c(4, 1) * k[1] + c(4, 2) * k[2] + c(4, 3) * k[3]; break;
+        default:
+          // The stiff-rate estimate below needs stage 5 (only when the system gives no rate).
+          if (estimate_stage_rate_) previous_stage_ = stage_;
+          stage_ = x + c(5, 0) * k[0] + c(5, 1) * k[1] + c(5, 2) * k[2] + c(5, 3) * k[3] + c(5, 4) * k[4];
+      }
       if (!stage_.allFinite()) return 1;
       if (int status = rhs_.derivatives(t + T.time[i] * h, stage_.data(), k_[i].data())) return status;
-      if (i == ExplicitTableau::kStages - 2) previous_stage_ = stage_;
     }
-    // |f(s6) - f(s5)| / |s6 - s5|: a lower bound of the largest rate, and close to it when the
-    // stiff mode limits the step (it then dominates the difference).
-    const double distance = (stage_ - previous_stage_).norm();
-    if (distance > 0.0) stage_rate_ = (k_[5] - k_[4]).norm() / distance;
-    x_new_ = x;
-    error_.setZero();
-    for (int i = 0; i < ExplicitTableau::kStages; ++i) {
-      if (T.b[i] != 0.0) x_new_ += (h * T.b[i]) * k_[i];
-      if (T.error[i] != 0.0) error_ += (h * T.error[i]) * k_[i];
+    if (estimate_stage_rate_) {
+      // |f(s6) - f(s5)| / |s6 - s5|: a lower bound of the largest rate, and close to it when
+      // the stiff mode limits the step (it then dominates the difference).
+      const double distance = (stage_ - previous_stage_).norm();
+      if (distance > 0.0) stage_rate_ = (k_[5] - k_[4]).norm() / distance;
     }
+    // b_1 = b_4 = 0 and error_1 = 0 (the tableau's zeros, left out).
+    x_new_ = x + (h * T.b[0]) * k[0] + (h * T.b[2]) * k[2] + (h * T.b[3]) * k[3] + (h * T.b[5]) * k[5];
+    error_ = (h * T.error[0]) * k[0] + (h * T.error[2]) * k[2] + (h * T.error[3]) * k[3] + (h * T.error[4]) * k[4] +
+             (h * T.error[5]) * k[5];
     return x_new_.allFinite() ? 0 : 1;
   }
 
@@ -458,6 +471,7 @@ class RosenbrockStepper final : public Stepper {
   int phase_;
   int implicit_in_a_row_ = 0;
   double stage_rate_ = 0.0;  ///< the explicit stages' estimate of the stiff rate [1/s]
+  bool estimate_stage_rate_ = true;  ///< the system gave no rate at this step's start
   Tableau tableau_;
   ExplicitTableau explicit_;
   std::array<Eigen::VectorXd, ExplicitTableau::kStages> k_;
