@@ -575,7 +575,10 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
       set(b.c.angular, 0.0, 0.0, 0.0);
       set(b.c.linear, T.angular.y() * qd_i, -T.angular.x() * qd_i, 0.0);
     }
-    twist[i] = T;
+    // Entry by entry (set()): a struct copy moves 16-byte pairs, which cannot take the values
+    // of the 8-byte stores that just built T (a store-forwarding stall on each).
+    set(twist[i].angular, T.angular[0], T.angular[1], T.angular[2]);
+    set(twist[i].linear, T.linear[0], T.linear[1], T.linear[2]);
     velocity_product_wrench(links[i], T, b.f);
     // The collision port: a zero wrench (the usual case) needs no transformation.
     if (f_ext && !is_exactly_zero(f_ext[i])) b.f -= links[i].external_wrench(f_ext[i]);
@@ -619,11 +622,18 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
     // + c, which has no z components.
     a.angular.x() += b.c.angular.x(), a.angular.y() += b.c.angular.y();
     a.linear.x() += b.c.linear.x(), a.linear.y() += b.c.linear.y();
-    const double qdd_i = (b.u - (b.U.moment.dot(a.angular) + b.U.force.dot(a.linear))) * inv_D[i];
+    // The dot products written out (in Eigen's order), and b.a stored entry by entry: both
+    // would otherwise load a's entries in 16-byte pairs just after their 8-byte stores.
+    const Vec3& Um = b.U.moment;
+    const Vec3& Uf = b.U.force;
+    const double U_a = (Um[0] * a.angular[0] + Um[1] * a.angular[1] + Um[2] * a.angular[2]) +
+                       (Uf[0] * a.linear[0] + Uf[1] * a.linear[1] + Uf[2] * a.linear[2]);
+    const double qdd_i = (b.u - U_a) * inv_D[i];
     qdd[i] = qdd_i;
     if (joint.type == Joint::Type::Revolute) a.angular.z() += qdd_i;
     else a.linear.z() += qdd_i;
-    b.a = a;
+    set(b.a.angular, a.angular[0], a.angular[1], a.angular[2]);
+    set(b.a.linear, a.linear[0], a.linear[1], a.linear[2]);
   }
 }
 
