@@ -558,11 +558,13 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
   Twist* twist = ws.twist.data();
   double* inv_D = ws.D_inverse.data();
   // body[i].I is IA_i, body[i].f is pA_i.
+  // The joints' motions first, in a loop of their own: each sin and cos is a chain of
+  // dependent multiplications, and apart from the twists' recursion the joints can overlap.
+  for (int i = 0; i < n; ++i) joints[i].motion(q[i], body[i].motion);
   // Pass 1, outward: twists, velocity-product accelerations, rigid-body bias wrenches.
   for (int i = 0; i < n; ++i) {
     const Joint& joint = joints[i];
     Workspace::Body& b = body[i];
-    joint.motion(q[i], b.motion);
     Twist T = i == 0 ? Twist::Zero() : joint.twist_to_child(b.motion, twist[i - 1]);
     const double qd_i = qd[i];
     // c = T x (S qd): with S = e_z, (omega x e_z) qd = (omega_y, -omega_x, 0) qd.
