@@ -587,7 +587,10 @@ LWR_FLATTEN void aba(const SerialChain& chain, Workspace& ws, ConstVectorRef q, 
   }
   // Pass 2, inward: articulated inertias and bias wrenches, each joint's free direction
   // projected out before the body is seen through the joint by its parent.
-  store_rigid(links[n - 1].inertia, body[n - 1].I);  // the tip body: its rigid inertia
+  // The tip body: its rigid inertia, copied from the 6x6 form kept with the link (the same
+  // numbers as store_rigid(), which would build pairs with a zero through the stack and make
+  // the projection just after wait for them).
+  body[n - 1].I = links[n - 1].inertia_6x6;
   for (int i = n - 1; i > 0; --i) {
     const Joint& joint = joints[i];
     Workspace::Body& b = body[i];
