@@ -38,8 +38,10 @@ MAX_REQUEUES = 3
 TABLE_PERIOD = 60.0
 
 
-class Interrupted(Exception):
-    pass
+class Interrupted(BaseException):
+    """Raised by the signal handler wherever the sweep is. A BaseException, like
+    KeyboardInterrupt: the `except Exception` around a gather or a result (a worker's error)
+    must not swallow it, which lost the interrupt or recorded a finished run as failed."""
 
 
 def fingerprint(files, config):
