@@ -2093,7 +2093,7 @@
     </ScalarVariable>
     <!-- 498 -->
     <ScalarVariable name="damping[1]" valueReference="1001" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="1.808064"/>
+      <Real declaredType="RotationalDamping" min="0" start="0.531115"/>
     </ScalarVariable>
     <!-- 499 -->
     <ScalarVariable name="damping[2]" valueReference="1002" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
@@ -2101,7 +2101,7 @@
     </ScalarVariable>
     <!-- 500 -->
     <ScalarVariable name="damping[3]" valueReference="1003" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.13961"/>
+      <Real declaredType="RotationalDamping" min="0" start="0.141085"/>
     </ScalarVariable>
     <!-- 501 -->
     <ScalarVariable name="damping[4]" valueReference="1004" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
@@ -2113,35 +2113,35 @@
     </ScalarVariable>
     <!-- 503 -->
     <ScalarVariable name="damping[6]" valueReference="1006" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.233465"/>
+      <Real declaredType="RotationalDamping" min="0" start="0.218397"/>
     </ScalarVariable>
     <!-- 504 -->
     <ScalarVariable name="damping[7]" valueReference="1007" description="viscous joint friction (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" start="0.138812"/>
+      <Real declaredType="RotationalDamping" min="0" start="0.138811"/>
     </ScalarVariable>
     <!-- 505 -->
     <ScalarVariable name="coulomb[1]" valueReference="1011" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.235428"/>
+      <Real declaredType="Torque" min="0" start="0.589797"/>
     </ScalarVariable>
     <!-- 506 -->
     <ScalarVariable name="coulomb[2]" valueReference="1012" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.31534"/>
+      <Real declaredType="Torque" min="0" start="0.316128"/>
     </ScalarVariable>
     <!-- 507 -->
     <ScalarVariable name="coulomb[3]" valueReference="1013" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.462779"/>
+      <Real declaredType="Torque" min="0" start="0.462834"/>
     </ScalarVariable>
     <!-- 508 -->
     <ScalarVariable name="coulomb[4]" valueReference="1014" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.457496"/>
+      <Real declaredType="Torque" min="0" start="0.484879"/>
     </ScalarVariable>
     <!-- 509 -->
     <ScalarVariable name="coulomb[5]" valueReference="1015" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.774149"/>
+      <Real declaredType="Torque" min="0" start="0.772254"/>
     </ScalarVariable>
     <!-- 510 -->
     <ScalarVariable name="coulomb[6]" valueReference="1016" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.178525"/>
+      <Real declaredType="Torque" min="0" start="0.185783"/>
     </ScalarVariable>
     <!-- 511 -->
     <ScalarVariable name="coulomb[7]" valueReference="1017" description="Coulomb joint friction level, regularised with tanh(qd / coulomb_velocity_scale) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
@@ -2153,11 +2153,11 @@
     </ScalarVariable>
     <!-- 513 -->
     <ScalarVariable name="stribeck[1]" valueReference="1071" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.589383"/>
+      <Real declaredType="Torque" min="0" start="0"/>
     </ScalarVariable>
     <!-- 514 -->
     <ScalarVariable name="stribeck[2]" valueReference="1072" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.328409"/>
+      <Real declaredType="Torque" min="0" start="0.326528"/>
     </ScalarVariable>
     <!-- 515 -->
     <ScalarVariable name="stribeck[3]" valueReference="1073" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
@@ -2165,15 +2165,15 @@
     </ScalarVariable>
     <!-- 516 -->
     <ScalarVariable name="stribeck[4]" valueReference="1074" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.233443"/>
+      <Real declaredType="Torque" min="0" start="0"/>
     </ScalarVariable>
     <!-- 517 -->
     <ScalarVariable name="stribeck[5]" valueReference="1075" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="1.11899"/>
+      <Real declaredType="Torque" min="0" start="1.125001"/>
     </ScalarVariable>
     <!-- 518 -->
     <ScalarVariable name="stribeck[6]" valueReference="1076" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Torque" min="0" start="0.023393"/>
+      <Real declaredType="Torque" min="0" start="0"/>
     </ScalarVariable>
     <!-- 519 -->
     <ScalarVariable name="stribeck[7]" valueReference="1077" description="break-away friction above the Coulomb level, decaying as exp(-(qd / stribeck_velocity)^2) (identified on the real arm)" causality="parameter" variability="tunable" initial="exact">

@@ -118,15 +118,17 @@ static_assert(std::is_trivially_copyable_v<Values>);
 /// Default joint friction, identified from the real arm together with the inertial parameters
 /// of resources/identified/lwr4plus_identified.urdf (the default robot description):
 /// FloBaRoID KUKA/HW measurements 1 and 2, the slower half of the samples fitted, by
-/// scripts/identify (viscous + Coulomb with this FMU's tanh at 0.05 rad/s + a Stribeck peak
-/// decaying over 0.1 rad/s); provenance and the errors on the held-out half in
+/// scripts/identify (viscous + Coulomb with this FMU's tanh at 0.05 rad/s, and a Stribeck peak
+/// decaying over 0.1 rad/s on joints 2 and 5 only, the joints where it carries over to data not
+/// fitted: the held-out half and FloBaRoID's faster measurements 3); provenance and the errors
+/// on the data not fitted in
 /// resources/identified/lwr4plus_identification.json, the fit in docs/identification.md.
 /// An interface built for another number of joints gets the mean of these on every joint.
 enum class Term { viscous, coulomb, stribeck };
 std::vector<double> default_friction(Term term) {
-  static constexpr double kViscous[] = {1.808064, 0.0, 0.13961, 0.0, 0.0, 0.233465, 0.138812};   // [N.m.s/rad]
-  static constexpr double kCoulomb[] = {0.235428, 0.31534, 0.462779, 0.457496, 0.774149, 0.178525, 0.023796};   // [N.m]
-  static constexpr double kStribeck[] = {0.589383, 0.328409, 0.0, 0.233443, 1.11899, 0.023393, 0.0};  // [N.m]
+  static constexpr double kViscous[] = {0.531115, 0.0, 0.141085, 0.0, 0.0, 0.218397, 0.138811};   // [N.m.s/rad]
+  static constexpr double kCoulomb[] = {0.589797, 0.316128, 0.462834, 0.484879, 0.772254, 0.185783, 0.023796};   // [N.m]
+  static constexpr double kStribeck[] = {0.0, 0.326528, 0.0, 0.0, 1.125001, 0.0, 0.0};  // [N.m]
   const double* v = term == Term::viscous ? kViscous : term == Term::coulomb ? kCoulomb : kStribeck;
   if (kJoints == 7) return std::vector<double>(v, v + 7);
   double mean = 0.0;

@@ -214,6 +214,12 @@ class ConsistentFit:
         self.MtM = np.zeros_like(self.AtA)
         self.MtM[:n_phi, :n_phi] = M.T @ M
         self.nonnegative = _nonnegative_indices(friction, self.dof, n_phi)
+        # A coefficient held at zero has a zero column: a unit diagonal keeps the program
+        # definite and its solution at zero (solve() then sets it exactly).
+        k = len(friction.terms)
+        self.fixed_zero = [n_phi + j * (k + 1) + t for j, t in friction.fixed_zero(self.dof)]
+        for i in self.fixed_zero:
+            self.AtA[i, i] += 1.0
         self.lmi = []
         for i in range(n_phi // rg.PARAMETERS_PER_BODY):
             G = np.zeros((16, A.shape[1]))
@@ -224,6 +230,7 @@ class ConsistentFit:
 
     def solve(self, lam, name="inertial_friction", summary=None):
         x = _solve_qp(self.AtA + lam * self.MtM, self.Atb, self.nonnegative, self.lmi)
+        x[self.fixed_zero] = 0.0
         n_phi = len(self.prior)
         phi = self.prior + x[:n_phi]
         coefficients, offset = _split_friction(x[n_phi:], self.friction, self.dof)

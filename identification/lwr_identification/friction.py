@@ -29,6 +29,9 @@ class FrictionModel:
     velocity_scale: float = DEFAULT_VELOCITY_SCALE
     stribeck_velocity: float = DEFAULT_STRIBECK_VELOCITY
     fmu_computes: bool = True            # whether the arm FMU has every term
+    # The joints (0-based) the Stribeck term acts on; None: every joint. On the others its
+    # coefficient is held at zero (fixed_zero()).
+    stribeck_joints: tuple = None
 
     def columns(self, qd):
         """The regressor columns of each joint's own friction: shape (n, joints, terms)."""
@@ -40,12 +43,28 @@ class FrictionModel:
             elif term == "coulomb":
                 c.append(np.tanh(qd / self.velocity_scale))
             elif term == "stribeck":
-                c.append(np.tanh(qd / self.velocity_scale) * np.exp(-np.square(qd / self.stribeck_velocity)))
+                column = np.tanh(qd / self.velocity_scale) * np.exp(-np.square(qd / self.stribeck_velocity))
+                c.append(column * self.stribeck_mask(qd.shape[-1]))
             elif term == "asymmetric":
                 c.append(np.abs(qd))
             else:
                 raise ValueError(f"unknown friction term '{term}'")
         return np.stack(c, axis=-1)
+
+    def stribeck_mask(self, joints):
+        """1 on the joints the Stribeck term acts on, 0 elsewhere."""
+        mask = np.ones(joints)
+        if self.stribeck_joints is not None:
+            mask[:] = 0.0
+            mask[list(self.stribeck_joints)] = 1.0
+        return mask
+
+    def fixed_zero(self, joints):
+        """(joint, term index) of the coefficients held at zero."""
+        if "stribeck" not in self.terms or self.stribeck_joints is None:
+            return []
+        t = self.terms.index("stribeck")
+        return [(j, t) for j in range(joints) if j not in self.stribeck_joints]
 
     def nonnegative(self):
         """Which terms' coefficients must be >= 0."""
@@ -81,9 +100,11 @@ def fmu_parameters(model, coefficients):
 def model_from_json(entry):
     """The FrictionModel and coefficients (joints, terms) of a model in scripts/identify's JSON."""
     terms = tuple(entry["friction_terms"])
+    joints = entry.get("stribeck_joints")
     model = FrictionModel(entry["friction_model"], terms, velocity_scale=float(entry["velocity_scale_rad_per_s"]),
                           stribeck_velocity=float(entry.get("stribeck_velocity_rad_per_s", DEFAULT_STRIBECK_VELOCITY)),
-                          fmu_computes=entry["friction_model"] in FMU_MODELS)
+                          fmu_computes=entry["friction_model"] in FMU_MODELS,
+                          stribeck_joints=None if joints is None else tuple(j - 1 for j in joints))
     units = {"viscous": "N_m_s_per_rad", "coulomb": "N_m", "stribeck": "N_m", "asymmetric": "N_m_s_per_rad"}
     coefficients = np.column_stack([entry[f"{t}_{units[t]}"] for t in terms])
     return model, coefficients

@@ -13,6 +13,9 @@ held-out segments and on every sample of the --check recordings. The models:
   inertial_friction          consistent inertial parameters, regularised toward the description,
                              + viscous/Coulomb friction + offsets (fit.py)
   inertial_friction_stribeck, inertial_friction_asymmetric   the same with one more friction term
+  inertial_friction_stribeck_per_joint   the same with the Stribeck term only on the joints where
+                             it lowers the joint's error on the data not fitted by more than 2 %
+                             (the others' terms kept; or on --stribeck-joints)
   fmu_default                the robot description, friction and offsets the arm FMU ships
                              (resources/identified/, not fitted; when present)
 The model the FMU is to ship ("shipped_model") is, among the fitted models whose friction the
@@ -21,6 +24,7 @@ on the held-out data; --urdf-output writes it as a URDF.
 """
 
 import argparse
+import dataclasses
 import datetime
 import json
 import os
@@ -122,9 +126,41 @@ def fmu_default_model(chain_dof):
                          offset=np.array(shipped["offset_N_m"], dtype=float), fitted=False)
 
 
-def fit_models(chain, fitted, speed_protocol, regularisation=None, progress=print):
-    """Every fitted model, on the pooled fitted samples. Returns ({name: Model}, regularisation
-    notes, base parameters)."""
+PER_JOINT = "inertial_friction_stribeck_per_joint"
+# The Stribeck term is kept on a joint where it lowers that joint's RMS error on the data not
+# fitted by more than this fraction: a term that does not carry over is left out.
+STRIBECK_GAIN = 0.02
+
+
+def choose_stribeck_joints(chain, fitted, unseen, lam):
+    """The joints (0-based) whose Stribeck term carries over: the fit with the term on every
+    joint against, for each joint j, the fit with it on every joint but j, both judged on
+    joint j's RMS error on the samples not fitted (`unseen`). The joints' fits are coupled
+    through the inertial parameters, so each is judged with the others' terms in place."""
+    everywhere = fit_stribeck_per_joint(chain, fitted, lam, tuple(range(chain.dof)))
+    e_with = fitting.rms_error(everywhere, unseen)
+    kept = []
+    for j in range(chain.dof):
+        others = tuple(i for i in range(chain.dof) if i != j)
+        e_without = fitting.rms_error(fit_stribeck_per_joint(chain, fitted, lam, others), unseen)
+        if e_with[j] < (1.0 - STRIBECK_GAIN) * e_without[j]:
+            kept.append(j)
+    return tuple(kept)
+
+
+def fit_stribeck_per_joint(chain, fitted, lam, joints):
+    """The consistent fit with the Stribeck term on `joints` (0-based) only."""
+    friction = dataclasses.replace(fr.STRIBECK, stribeck_joints=tuple(joints))
+    on = ", ".join(str(j + 1) for j in joints) or "none"
+    return fitting.ConsistentFit(fitted, rg.chain_parameters(chain), friction).solve(
+        lam, name=PER_JOINT, summary=f"consistent inertial parameters + viscous/Coulomb friction, the Stribeck term "
+                                     f"on joints {on} + offsets")
+
+
+def fit_models(chain, fitted, speed_protocol, regularisation=None, progress=print, stribeck_joints=None):
+    """Every fitted model, on the pooled fitted samples (with stribeck_joints, 0-based, also the
+    per-joint Stribeck model on them). Returns ({name: Model}, regularisation notes, base
+    parameters)."""
     prior = rg.chain_parameters(chain)
     base = rg.base_parameters(chain)
     models = {"rigid_body": fitting.Model(name="rigid_body", summary="the description's rigid body, no friction, no "
@@ -144,6 +180,8 @@ def fit_models(chain, fitted, speed_protocol, regularisation=None, progress=prin
         notes["inner_validation"][name] = regularisation_curve(fitted, speeds, prior, friction)
         progress(f"  {name}: fitted with lambda {lam:.3g} N^2 m^2 ({time.process_time() - started:.1f} s with the "
                  "inner-validation curve)")
+    if stribeck_joints is not None:
+        models[PER_JOINT] = fit_stribeck_per_joint(chain, fitted, lam, stribeck_joints)
     return models, notes, base
 
 
@@ -206,6 +244,8 @@ def model_json(model, chain):
         d["velocity_scale_rad_per_s"] = model.friction.velocity_scale
         if "stribeck" in model.friction.terms:
             d["stribeck_velocity_rad_per_s"] = model.friction.stribeck_velocity
+        if model.friction.stribeck_joints is not None:
+            d["stribeck_joints"] = [j + 1 for j in model.friction.stribeck_joints]
         for t, term in enumerate(model.friction.terms):
             unit = {"viscous": "N_m_s_per_rad", "coulomb": "N_m", "stribeck": "N_m", "asymmetric": "N_m_s_per_rad"}[term]
             d[f"{term}_{unit}"] = rounded(model.coefficients[:, t])
@@ -260,6 +300,9 @@ def parse_args(argv):
                         "see docs/identification.md)")
     p.add_argument("--output", metavar="JSON", help="write the models, the error tables and the provenance here")
     p.add_argument("--urdf-output", metavar="URDF", help="write the shipped model as a robot description here")
+    p.add_argument("--stribeck-joints", metavar="J,J...", default=None,
+                   help=f"the joints (1-based, comma-separated, or 'none') of {PER_JOINT} (default: those whose "
+                        f"error on the data not fitted the term lowers by more than {STRIBECK_GAIN:.0%})")
     p.add_argument("--plot-dir", metavar="DIR", help="write the figures here (needs matplotlib)")
     p.add_argument("--quiet", action="store_true", help="print only the summary")
     args = p.parse_args(argv)
@@ -267,6 +310,15 @@ def parse_args(argv):
         args.protocol = holdout.Protocol.parse(args.hold_out)
     except holdout.HoldOutError as e:
         p.error(str(e))
+    if args.stribeck_joints is not None:
+        text = args.stribeck_joints.strip()
+        try:
+            joints = [] if text == "none" else [int(j) for j in text.split(",")]
+        except ValueError:
+            p.error(f"--stribeck-joints takes joint numbers like 2,5 or 'none', not '{text}'")
+        if any(j < 1 for j in joints) or len(set(joints)) != len(joints):
+            p.error(f"--stribeck-joints: joint numbers start at 1 and appear once, not '{text}'")
+        args.stribeck_joints = tuple(sorted(j - 1 for j in joints))
     if args.regularisation is not None and not (args.regularisation >= 0.0 and np.isfinite(args.regularisation)):
         p.error(f"--regularisation must be a number >= 0, not {args.regularisation}")
     if args.fit is None:
@@ -370,6 +422,8 @@ def main(argv=None):
         paths.fail(str(e))
     if not args.fit:
         return check_only(args, argv, chain, parts)
+    if args.stribeck_joints is not None and any(j >= chain.dof for j in args.stribeck_joints):
+        paths.fail(f"--stribeck-joints: the robot has {chain.dof} joints")
     fitted = fitting.Samples.stack([p.samples for p in parts if p.role == "fitted"])
     if fitted.count < MIN_SAMPLES:
         paths.fail(f"only {fitted.count} fitted samples (at least {MIN_SAMPLES} are needed for "
@@ -381,6 +435,18 @@ def main(argv=None):
         models, regularisation, base = fit_models(chain, fitted, speed_protocol, args.regularisation, progress=say)
     except fitting.FitError as e:
         paths.fail(str(e))
+    # The per-joint Stribeck model: on the joints given, or where the term carries over to the
+    # data not fitted (both fits above judged there; none without such data).
+    stribeck_joints = args.stribeck_joints
+    lam = models["inertial_friction"].regularisation
+    if stribeck_joints is None and any(p.role in ("held_out", "check") for p in parts):
+        unseen_samples = fitting.Samples.stack([p.samples for p in parts if p.role in ("held_out", "check")])
+        stribeck_joints = choose_stribeck_joints(chain, fitted, unseen_samples, lam)
+    if stribeck_joints is not None:
+        models[PER_JOINT] = fit_stribeck_per_joint(chain, fitted, lam, stribeck_joints)
+        on = ", ".join(str(j + 1) for j in stribeck_joints) or "none"
+        say(f"  {PER_JOINT}: the Stribeck term on joints {on} "
+            f"({'given' if args.stribeck_joints is not None else 'where it lowers the error on the data not fitted'})")
     default = fmu_default_model(chain.dof) if os.path.abspath(args.urdf) == os.path.abspath(paths.reference_urdf()) \
         else None
     if default is not None:

@@ -3,8 +3,8 @@
   KUKA LWR 4+, identified from recordings of the real arm by scripts/identify
   (identification/lwr_identification; docs/identification.md).
 
-  Model 'inertial_friction_stribeck': consistent inertial parameters + viscous_coulomb_stribeck +
-  offsets.
+  Model 'inertial_friction_stribeck_per_joint': consistent inertial parameters + viscous/Coulomb
+  friction, the Stribeck term on joints 2, 5 + offsets.
 
   Inertial parameters: fitted together with the joint friction and the torque sensors' offsets,
   every link physically consistent (pseudo-inertia positive definite), regularised toward
@@ -15,11 +15,11 @@
   regularisation at 0.05 rad/s (the FMU's damping[j], coulomb[j], coulomb_velocity_scale).
 
   Stribeck break-away friction above the Coulomb level [N m], decaying as exp(-(qd / 0.1
-  rad/s)^2), which URDF has no attribute for (the FMU's stribeck[j], stribeck_velocity): 0.589,
-  0.328, 0.000, 0.233, 1.119, 0.023, 0.000.
+  rad/s)^2), which URDF has no attribute for (the FMU's stribeck[j], stribeck_velocity): 0.000,
+  0.327, 0.000, 0.000, 1.125, 0.000, 0.000.
 
-  Sensor offsets (not part of the arm; subtract them from measured torques): 0.841, 0.696, -0.072,
-  -0.318, -0.740, 0.511, -0.152 N m.
+  Sensor offsets (not part of the arm; subtract them from measured torques): 0.845, 0.696, -0.072,
+  -0.315, -0.740, 0.511, -0.152 N m.
 
   Fitted on: measurements_1.csv (sha256 a213e87755bbf112..., 2513 of 5027 samples);
   measurements_2.csv (sha256 8cf5a77b776b00b9..., 2514 of 5027 samples).
@@ -27,10 +27,10 @@
   Hold-out: the faster half of the samples held out (speed = max_j |qd_j| / s_j with s_j = 0.495,
   0.717, 0.849, 0.637, 0.713, 0.920, 0.637 rad/s; held out above 0.7232).
 
-  RMS torque error on the held-out data [N m], joints 1-7: 0.172 0.320 0.266 0.239 0.305 0.284
-  0.219.
+  RMS torque error on the held-out data [N m], joints 1-7: 0.327 0.344 0.283 0.256 0.306 0.327
+  0.240.
 
-  Written by scripts/identify at commit 1f7bd85e5c2a7c4c5da37c35878db9a09e513293, 2026-12-17 (the
+  Written by scripts/identify at commit d50dcd9fcc84fcff73fc918d71bd9c53a010cab4, 2026-12-18 (the
   command is in the JSON).
 
   Everything else (tables, base parameters, provenance):
@@ -68,14 +68,14 @@
     <axis xyz="0 0 1.0" />
     <!-- +/-170 deg, 110 deg/s (velocity_scale=1) -->
     <limit lower="-2.9670597283903604" upper="2.9670597283903604" effort="176.0" velocity="1.9198621771937625" />
-    <dynamics damping="1.80806437266" friction="0.235427634886" />
+    <dynamics damping="0.531115495925" friction="0.589796804424" />
   </joint>
   <link name="lwr_1_link">
     <inertial>
       <!-- identified (see the header): mass, centre of mass and inertia about it -->
-      <origin xyz="-3.83087048275e-33 -0.0599532770102 0.13" rpy="0 0 0" />
-      <mass value="2.3488311246" />
-      <inertia ixx="0.0160480244248" ixy="-3.17909246514e-32" ixz="-5.83519814557e-35" iyy="0.00352497077812" iyz="-3.46944695195e-18" izz="0.0139329952029" />
+      <origin xyz="-2.43930526616e-30 -0.0599536099148 0.13" rpy="0 0 0" />
+      <mass value="2.34883944881" />
+      <inertia ixx="0.0160480978765" ixy="-1.2925694553e-30" ixz="2.60826887761e-31" iyy="0.00352497098622" iyz="0" izz="0.0139330688627" />
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0" />
@@ -109,14 +109,14 @@
     <axis xyz="0 -1.0 0" />
     <!-- +/-120 deg, 110 deg/s (velocity_scale=1) -->
     <limit lower="-2.0943951023931953" upper="2.0943951023931953" effort="176.0" velocity="1.9198621771937625" />
-    <dynamics damping="7.02131939057e-11" friction="0.315339799177" />
+    <dynamics damping="1.14188453165e-10" friction="0.316127927456" />
   </joint>
   <link name="lwr_2_link">
     <inertial>
       <!-- identified (see the header): mass, centre of mass and inertia about it -->
-      <origin xyz="7.63944010618e-06 0.0599577258565 0.0702138168541" rpy="0 0 0" />
-      <mass value="2.40931211602" />
-      <inertia ixx="0.0160478034314" ixy="-1.36642238693e-08" ixz="-9.98049011318e-09" iyy="0.00352475289843" iyz="-1.570828427e-07" izz="0.0139329999604" />
+      <origin xyz="7.65297185179e-06 0.0599579540958 0.0702132984048" rpy="0 0 0" />
+      <mass value="2.40916938515" />
+      <inertia ixx="0.0160478779183" ixy="-1.36064514482e-08" ixz="-9.89416793253e-09" iyy="0.00352475413657" iyz="-1.53043187741e-07" izz="0.0139330735627" />
     </inertial>
     <visual>
       <origin xyz="0 0 0.2" rpy="0 0 0" />
@@ -150,14 +150,14 @@
     <axis xyz="0 0 1.0" />
     <!-- +/-170 deg, 128 deg/s (velocity_scale=1) -->
     <limit lower="-2.9670597283903604" upper="2.9670597283903604" effort="100.0" velocity="2.234021442552742" />
-    <dynamics damping="0.139610089884" friction="0.462779374049" />
+    <dynamics damping="0.141084555927" friction="0.462834115512" />
   </joint>
   <link name="lwr_3_link">
     <inertial>
       <!-- identified (see the header): mass, centre of mass and inertia about it -->
-      <origin xyz="-6.22870386644e-05 0.0584138089854 0.130192409324" rpy="0 0 0" />
-      <mass value="2.54705474998" />
-      <inertia ixx="0.0160037838602" ixy="2.37529823797e-07" ixz="1.25361023692e-08" iyy="0.00352464544942" iyz="-8.30049143512e-07" izz="0.0138888412349" />
+      <origin xyz="-6.21748908805e-05 0.0584289293523 0.130192262694" rpy="0 0 0" />
+      <mass value="2.54719240425" />
+      <inertia ixx="0.0160040797098" ixy="2.34568473398e-07" ixz="1.12057175328e-08" iyy="0.00352464660133" iyz="-8.95174372902e-07" izz="0.0138891369164" />
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0" />
@@ -191,14 +191,14 @@
     <axis xyz="0 1.0 0" />
     <!-- +/-120 deg, 128 deg/s (velocity_scale=1) -->
     <limit lower="-2.0943951023931953" upper="2.0943951023931953" effort="100.0" velocity="2.234021442552742" />
-    <dynamics damping="6.15422772031e-11" friction="0.457495789694" />
+    <dynamics damping="4.2505373591e-11" friction="0.484879125913" />
   </joint>
   <link name="lwr_4_link">
     <inertial>
       <!-- identified (see the header): mass, centre of mass and inertia about it -->
-      <origin xyz="-5.2720388081e-05 -0.0611132990316 0.0697232590431" rpy="0 0 0" />
-      <mass value="2.67347946685" />
-      <inertia ixx="0.0160052032378" ixy="1.08550974989e-07" ixz="1.56052795129e-09" iyy="0.00352305755147" iyz="1.45576724996e-07" izz="0.0138920235421" />
+      <origin xyz="-5.10648544358e-05 -0.0610995781996 0.0697247081725" rpy="0 0 0" />
+      <mass value="2.67231754749" />
+      <inertia ixx="0.0160054666594" ixy="9.94370303997e-08" ixz="-2.02267520488e-10" iyy="0.00352306326894" iyz="1.4614003316e-07" izz="0.013892278866" />
     </inertial>
     <visual>
       <origin xyz="0 0 0.2" rpy="0 0 0" />
@@ -232,14 +232,14 @@
     <axis xyz="0 0 1.0" />
     <!-- +/-170 deg, 204 deg/s (velocity_scale=1) -->
     <limit lower="-2.9670597283903604" upper="2.9670597283903604" effort="100.0" velocity="3.560471674068432" />
-    <dynamics damping="5.8164254858e-11" friction="0.774148514379" />
+    <dynamics damping="1.15712391615e-10" friction="0.772253904843" />
   </joint>
   <link name="lwr_5_link">
     <inertial>
       <!-- identified (see the header): mass, centre of mass and inertia about it -->
-      <origin xyz="-2.36882919252e-05 0.00411144062996 0.12350998526" rpy="0 0 0" />
-      <mass value="2.21937147141" />
-      <inertia ixx="0.014785612323" ixy="-3.36627118825e-08" ixz="1.66447819368e-08" iyy="0.00352273798557" iyz="-5.49403916261e-06" izz="0.0126727693679" />
+      <origin xyz="-2.20892738581e-05 0.00401113308197 0.123512595434" rpy="0 0 0" />
+      <mass value="2.22095400175" />
+      <inertia ixx="0.014786916123" ixy="-1.36965241149e-08" ixz="1.40976971517e-08" iyy="0.00352274992058" iyz="-5.36494477927e-06" izz="0.0126740651689" />
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0" />
@@ -273,14 +273,14 @@
     <axis xyz="0 -1.0 0" />
     <!-- +/-120 deg, 184 deg/s (velocity_scale=1) -->
     <limit lower="-2.0943951023931953" upper="2.0943951023931953" effort="38.0" velocity="3.211405823669566" />
-    <dynamics damping="0.233465340734" friction="0.178525405151" />
+    <dynamics damping="0.218396802173" friction="0.185782905467" />
   </joint>
   <link name="lwr_6_link">
     <inertial>
       <!-- identified (see the header): mass, centre of mass and inertia about it -->
-      <origin xyz="-0.000119373662354 0.000519728091953 0.0616174667006" rpy="0 0 0" />
-      <mass value="0.963124491204" />
-      <inertia ixx="0.0028627293633" ixy="-5.61940161932e-08" ixz="5.89762943738e-08" iyy="0.002863006909" iyz="-2.2337967371e-07" izz="0.00286323203573" />
+      <origin xyz="-0.00012014319637 0.000507365334018 0.0616057587778" rpy="0 0 0" />
+      <mass value="0.962544412363" />
+      <inertia ixx="0.00286272316939" ixy="-5.39923651021e-08" ixz="5.95851629443e-08" iyy="0.00286299038846" iyz="-2.14928140252e-07" izz="0.0028632326381" />
     </inertial>
     <visual>
       <origin xyz="0 -0.01 0" rpy="0 0 3.141592653589793" />
@@ -298,14 +298,14 @@
     <axis xyz="0 0 1.0" />
     <!-- +/-170 deg, 184 deg/s (velocity_scale=1) -->
     <limit lower="-2.9670597283903604" upper="2.9670597283903604" effort="38.0" velocity="3.211405823669566" />
-    <dynamics damping="0.13881181351" friction="0.0237963122742" />
+    <dynamics damping="0.138811308414" friction="0.0237964858748" />
   </joint>
   <link name="lwr_7_link">
     <inertial>
       <!-- identified (see the header): mass, centre of mass and inertia about it -->
-      <origin xyz="-1.64652896316e-05 -0.000210673631983 -0.000116638038999" rpy="0 0 0" />
-      <mass value="0.241882589495" />
-      <inertia ixx="0.000416625300798" ixy="1.80174935308e-09" ixz="-8.49101030513e-10" iyy="0.000416631733746" iyz="1.62017154129e-08" izz="0.0004166091951" />
+      <origin xyz="-1.6248626509e-05 -0.000211469348358 -0.000118116439359" rpy="0 0 0" />
+      <mass value="0.241839455659" />
+      <inertia ixx="0.00041662512292" ixy="1.80423390103e-09" ixz="-8.90180787525e-10" iyy="0.000416631653436" iyz="1.62294559172e-08" izz="0.000416608768774" />
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 3.141592653589793" />

@@ -557,6 +557,42 @@ class SyntheticIdentification(unittest.TestCase):
         same = fitting.Samples(Y=s.Y, q=s.q, qd=s.qd, tau=s.Y @ prior)
         np.testing.assert_allclose(fitting.ConsistentFit(same, prior, fr.STRIBECK).solve(1e-2).phi, prior, atol=1e-6)
 
+    def test_the_stribeck_term_is_kept_where_it_carries_over(self):
+        # The FMU's arm has a Stribeck peak on joints 1, 4, 5 and 6 (0.4, 0.3, 1.0, 0.1 N m) and
+        # none on 2, 3 and 7. Fitted on alternate 0.5 s windows and judged on the others, the
+        # per-joint choice keeps the term on the big peaks and leaves it off where there is none.
+        chain, s = self.samples(noise=True)
+        prior = rg.chain_parameters(chain)
+        t = self.data[0]
+        fitted_rows = (np.floor(t / 0.5) % 2 == 0)
+        fitted, held_out = s.rows(fitted_rows), s.rows(~fitted_rows)
+        lam = 1e-6
+        models = {"inertial_friction": fitting.ConsistentFit(fitted, prior, fr.VISCOUS_COULOMB).solve(lam),
+                  "inertial_friction_stribeck": fitting.ConsistentFit(fitted, prior, fr.STRIBECK).solve(lam)}
+        pooled = {n: fitting.rms_error(m, held_out) for n, m in models.items()}
+        chosen = identify.choose_stribeck_joints(chain, fitted, held_out, lam)
+        self.assertTrue({0, 3, 4} <= set(chosen), chosen)
+        self.assertFalse({1, 2, 6} & set(chosen), chosen)
+        per_joint = identify.fit_stribeck_per_joint(chain, fitted, lam, chosen)
+        k = per_joint.friction.terms.index("stribeck")
+        for j in range(chain.dof):
+            if j not in chosen:
+                self.assertEqual(per_joint.coefficients[j, k], 0.0, j)  # held at zero, exactly
+        np.testing.assert_allclose(per_joint.coefficients[list(chosen)], TRUE_FRICTION[list(chosen)], atol=0.06)
+        # On the data not fitted it is as good as the term everywhere (to the noise), better
+        # than the term nowhere on the chosen joints.
+        e = fitting.rms_error(per_joint, held_out)
+        self.assertTrue(np.all(e < pooled["inertial_friction_stribeck"] + 0.005), (e, pooled))
+        self.assertTrue(np.all(e[list(chosen)] < pooled["inertial_friction"][list(chosen)]), (e, pooled))
+        # The term on every joint and on none are the two fits above (the held coefficients'
+        # unit diagonal changes nothing else): the same torques and friction, to the
+        # semidefinite solver's tolerance (the parameters the data do not determine may differ).
+        for joints, name in ((tuple(range(chain.dof)), "inertial_friction_stribeck"), ((), "inertial_friction")):
+            m = identify.fit_stribeck_per_joint(chain, fitted, lam, joints)
+            np.testing.assert_allclose(m.predict(held_out), models[name].predict(held_out), atol=1e-4, err_msg=name)
+            k = len(models[name].friction.terms)
+            np.testing.assert_allclose(m.coefficients[:, :k], models[name].coefficients, atol=1e-4, err_msg=name)
+
     def test_the_consistency_constraints_bind_where_least_squares_breaks_them(self):
         # A quarter of the samples (the first 3 s): least squares on the base parameters gives
         # parameters no consistent arm has, the constrained fit does not.
@@ -585,7 +621,13 @@ class RealRecordings(unittest.TestCase):
             parts, protocol = identify.load_parts(chain, paths_, [], holdout.Protocol.parse("speed"))
             fitted = fitting.Samples.stack([p.samples for p in parts if p.role == "fitted"])
             speed = holdout.Protocol("speed").fix([p.recording for p in parts if p.role == "fitted"])
-            models, notes, base = identify.fit_models(chain, fitted, speed, progress=lambda *a: None)
+            # The per-joint Stribeck model on the joints the checked-in identification chose
+            # (with a --check recording that ../shared may not have: docs/identification.md).
+            with open(IDENTIFICATION) as f:
+                stored = json.load(f)["models"].get(identify.PER_JOINT)
+            joints = None if stored is None else tuple(j - 1 for j in stored["stribeck_joints"])
+            models, notes, base = identify.fit_models(chain, fitted, speed, progress=lambda *a: None,
+                                                      stribeck_joints=joints)
             RealRecordings.models, RealRecordings.parts, RealRecordings.protocol = models, parts, protocol
         return RealRecordings.models, RealRecordings.parts, RealRecordings.protocol
 
@@ -597,6 +639,8 @@ class RealRecordings(unittest.TestCase):
         self.assertAlmostEqual(stored["hold_out"]["threshold"], protocol.threshold, places=10)
         for f in stored["provenance"]["recordings"]:
             path = os.path.join(recordings_dir(), os.path.basename(f["file"]))
+            if f["role"] == "check" and not os.path.isfile(path):
+                continue  # a --check recording the shared data do not hold (docs/identification.md)
             self.assertEqual(f["sha256"], paths.sha256(path))
         shipped = stored["shipped_model"]
         self.assertIn(shipped, models)
@@ -612,7 +656,11 @@ class RealRecordings(unittest.TestCase):
         np.testing.assert_allclose(back, models[shipped].phi, rtol=1e-8, atol=1e-10)
         # ... and its errors on the held-out data are the ones the JSON reports.
         unseen, _, pooled, _ = identify.error_tables(models, parts)
+        checked = {f["file"] for f in stored["provenance"]["recordings"] if f["role"] == "check"}
         for file, rows in stored["rms_torque_error_N_m"].items():
+            if file not in unseen:
+                self.assertIn(file, checked)  # a --check recording the shared data do not hold
+                continue
             for name, e in rows.items():
                 if name in unseen[file]:
                     np.testing.assert_allclose(unseen[file][name], e, atol=1e-4, err_msg=f"{file} {name}")
@@ -737,6 +785,11 @@ class CommandLine(unittest.TestCase):
         self.assertIn("unknown hold-out protocol 'sometimes'", run.stderr)
         run = self.run_script("identify", "--regularisation", "-1", "--fit", "x.csv")
         self.assertEqual(run.returncode, 2)
+        for joints in ("0", "2,x", "3,3"):
+            run = self.run_script("identify", "--stribeck-joints", joints, "--fit", "x.csv")
+            self.assertEqual(run.returncode, 2, joints)
+            self.assertIn("--stribeck-joints", run.stderr)
+            self.assertNotIn("Traceback", run.stderr)
         with tempfile.TemporaryDirectory() as tmp:
             bad = os.path.join(tmp, "bad.urdf")
             with open(bad, "w") as f:
