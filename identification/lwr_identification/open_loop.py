@@ -10,7 +10,7 @@ Reported per joint and horizon: the median and the 95th percentile of |q_predict
 over the windows, for each configuration:
   reference    resources/kuka_lwr4plus.urdf (box-approximated inertias) with the friction fitted for
                it (scripts/identify's friction_only model, or friction_only_stribeck when the
-               shipped model has a Stribeck term)
+               shipped model has a Stribeck term, on every joint or on some)
   identified   resources/identified/lwr4plus_identified.urdf with the shipped model's friction
   fmu_default  the FMU's own defaults (nothing set but the start state): the shipped model
 and, as a yardstick, 'hold': the prediction that the arm does not move at all. Every
@@ -103,7 +103,7 @@ def make_configuration(name, identification):
     shipped = identification["shipped_model"]
     if name == "reference":
         # The reference inertias with the friction fitted for them (on the same fitted segments).
-        reference_friction = shipped.replace("inertial_friction", "friction_only")
+        reference_friction = shipped.replace("inertial_friction", "friction_only").replace("_per_joint", "")
         if reference_friction not in identification["models"]:
             reference_friction = "friction_only"
         return model_configuration(name, identification, reference_friction, FMU_RESOURCE["reference"])
