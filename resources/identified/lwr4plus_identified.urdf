@@ -30,7 +30,7 @@
   RMS torque error on the held-out data [N m], joints 1-7: 0.327 0.344 0.283 0.256 0.306 0.327
   0.240.
 
-  Written by scripts/identify at commit d50dcd9fcc84fcff73fc918d71bd9c53a010cab4, 2026-12-18 (the
+  Written by scripts/identify at commit adcb35645622077182a9105a872767b87bfa2a0f, 2026-12-18 (the
   command is in the JSON).
 
   Everything else (tables, base parameters, provenance):
