@@ -347,12 +347,9 @@ class ArmModel final : public fmu::Model {
 
   void compute_output_groups(std::uint32_t groups) override {
     if (!dynamics_) return;  // before initialisation there is no robot yet: outputs keep their start
-    // The joint state is a copy of the integrator's; the other groups use parameters and inputs.
-    if (started_ && groups == (1u << kStateGroup)) {
-      write_outputs(integrator_->time(), integrator_->state(), groups);
-      return;
-    }
-    apply_parameters();
+    // Once started, the joint state is a copy of the integrator's; every other group, and the
+    // start state's slots, use the parameters and inputs.
+    if (!started_ || groups != (1u << kStateGroup)) apply_parameters();
     if (started_) {
       write_outputs(integrator_->time(), integrator_->state(), groups);
       return;

@@ -189,14 +189,19 @@ def shippable(model):
     return model.fitted and model.phi is not None and model.friction is not None and model.friction.fmu_computes
 
 
+def unseen_samples(parts):
+    """The samples no model is fitted on (held-out segments, --check recordings), or None."""
+    unseen = [p.samples for p in parts if p.role in ("held_out", "check")]
+    return fitting.Samples.stack(unseen) if unseen else None
+
+
 def error_tables(models, parts):
     """RMS error per joint: on unseen data per file, on fitted data per file, pooled unseen."""
     unseen, fitted_t = {}, {}
     for p in parts:
         table = unseen if p.role in ("held_out", "check") else fitted_t
         table[p.file] = {name: fitting.rms_error(m, p.samples) for name, m in models.items()}
-    pooled = fitting.Samples.stack([p.samples for p in parts if p.role in ("held_out", "check")]) \
-        if any(p.role in ("held_out", "check") for p in parts) else None
+    pooled = unseen_samples(parts)
     pooled_t = {name: fitting.rms_error(m, pooled) for name, m in models.items()} if pooled else {}
     return unseen, fitted_t, pooled_t, pooled
 
@@ -436,12 +441,12 @@ def main(argv=None):
     except fitting.FitError as e:
         paths.fail(str(e))
     # The per-joint Stribeck model: on the joints given, or where the term carries over to the
-    # data not fitted (both fits above judged there; none without such data).
+    # data not fitted (none without such data).
     stribeck_joints = args.stribeck_joints
     lam = models["inertial_friction"].regularisation
-    if stribeck_joints is None and any(p.role in ("held_out", "check") for p in parts):
-        unseen_samples = fitting.Samples.stack([p.samples for p in parts if p.role in ("held_out", "check")])
-        stribeck_joints = choose_stribeck_joints(chain, fitted, unseen_samples, lam)
+    unseen = unseen_samples(parts)
+    if stribeck_joints is None and unseen is not None:
+        stribeck_joints = choose_stribeck_joints(chain, fitted, unseen, lam)
     if stribeck_joints is not None:
         models[PER_JOINT] = fit_stribeck_per_joint(chain, fitted, lam, stribeck_joints)
         on = ", ".join(str(j + 1) for j in stribeck_joints) or "none"

@@ -137,10 +137,7 @@ int RhsAdapter::derivatives(double t, const double* x, double* xdot) {
   }
   // A NaN handed to the solver would spread into the state; reported as recoverable, the
   // solver retries with a smaller step, which is what an overflow in a stiff phase needs.
-  // The sum of the entries times zero is 0 unless one is not finite (one pass, no branches).
-  double probe = 0.0;
-  for (int i = 0; i < n_; ++i) probe += xdot[i] * 0.0;
-  if (probe == 0.0) return 0;
+  if (Eigen::Map<const Eigen::VectorXd>(xdot, n_).allFinite()) return 0;  // one pass; the loop names the entry
   for (int i = 0; i < n_; ++i) {
     if (!std::isfinite(xdot[i])) {
       failure_.set("the right-hand side gave xdot[%d] = %g at t = %.17g s", i, xdot[i], t);

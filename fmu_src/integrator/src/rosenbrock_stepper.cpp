@@ -189,7 +189,6 @@ class RosenbrockStepper final : public Stepper {
     // f(t, x) is the first stage of every step from (t, x), the rejected ones included.
     if (int status = rhs_.derivatives(t, x.data(), f0_.data())) return fail(outcome, status, message, t);
     double rate = switching_ ? rhs_.stiff_rate(t, x.data()) : -1.0;
-    estimate_stage_rate_ = rate < 0.0;
     double h = step_hint > 0.0 ? step_hint : initial_step(t, t_out, x, message);
     if (h <= 0.0) return fail(outcome, 1, message, t);
     if (max_step_ > 0.0) h = std::min(h, max_step_);
@@ -231,7 +230,7 @@ class RosenbrockStepper final : public Stepper {
         jacobian_current = true;
         ++outcome.jacobian_evaluations;
       }
-      const int status = implicit ? step(t, h_step, x) : explicit_step(t, h_step, x);
+      const int status = implicit ? step(t, h_step, x) : explicit_step(t, h_step, x, rate < 0.0);
       double norm = std::numeric_limits<double>::infinity();
       if (status < 0) return fail(outcome, status, message, t);
       if (status == 0) norm = error_norm(x);
@@ -279,7 +278,6 @@ class RosenbrockStepper final : public Stepper {
         if (t < t_out) {
           if (int s = rhs_.derivatives(t, x.data(), f0_.data())) return fail(outcome, s, message, t);
           if (switching_) rate = rhs_.stiff_rate(t, x.data());
-          estimate_stage_rate_ = rate < 0.0;
         }
         continue;
       }
@@ -360,10 +358,11 @@ class RosenbrockStepper final : public Stepper {
   }
 
   /// One Cash-Karp step of h from (t, x) into x_new_ and error_; 0, > 0 or < 0 as step().
+  /// With estimate_rate (the system gave no stiff rate), also the stages' estimate of it.
   ///
   /// Each combination of stages is one expression, one pass over the state (Eigen adds its
   /// terms left to right: the same sums, bit for bit, as one vector operation per term).
-  int explicit_step(double t, double h, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  int explicit_step(double t, double h, const Eigen::Ref<const Eigen::VectorXd>& x, bool estimate_rate) {
     const ExplicitTableau& T = explicit_;
     const auto& k = k_;
     auto c = [&](int i, int j) { return h * T.a[i][j]; };
@@ -376,13 +375,13 @@ class RosenbrockStepper final : public Stepper {
         case 4: stage_ = x + c(4, 0) * k[0] + c(4, 1) * k[1] + c(4, 2) * k[2] + c(4, 3) * k[3]; break;
         default:
           // The stiff-rate estimate below needs stage 5 (only when the system gives no rate).
-          if (estimate_stage_rate_) previous_stage_ = stage_;
+          if (estimate_rate) previous_stage_ = stage_;
           stage_ = x + c(5, 0) * k[0] + c(5, 1) * k[1] + c(5, 2) * k[2] + c(5, 3) * k[3] + c(5, 4) * k[4];
       }
       if (!stage_.allFinite()) return 1;
       if (int status = rhs_.derivatives(t + T.time[i] * h, stage_.data(), k_[i].data())) return status;
     }
-    if (estimate_stage_rate_) {
+    if (estimate_rate) {
       // |f(s6) - f(s5)| / |s6 - s5|: a lower bound of the largest rate, and close to it when
       // the stiff mode limits the step (it then dominates the difference).
       const double distance = (stage_ - previous_stage_).norm();
@@ -471,7 +470,6 @@ class RosenbrockStepper final : public Stepper {
   int phase_;
   int implicit_in_a_row_ = 0;
   double stage_rate_ = 0.0;  ///< the explicit stages' estimate of the stiff rate [1/s]
-  bool estimate_stage_rate_ = true;  ///< the system gave no rate at this step's start
   Tableau tableau_;
   ExplicitTableau explicit_;
   std::array<Eigen::VectorXd, ExplicitTableau::kStages> k_;
